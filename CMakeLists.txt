@@ -1,0 +1,89 @@
+cmake_minimum_required(VERSION 3.25)
+project(mps VERSION 0.1.0 DESCRIPTION "Moving Particle Semi-implicit solver" LANGUAGES CXX)
+
+option(MPS_ENABLE_CUDA "Compile the kernel sources with nvcc as well and enable --backend cuda" OFF)
+option(MPS_ENABLE_OPENMP "Parallelise host loops with OpenMP" ON)
+set(MPS_PRECISION "DOUBLE" CACHE STRING "Floating-point precision of Real: DOUBLE or SINGLE")
+set_property(CACHE MPS_PRECISION PROPERTY STRINGS DOUBLE SINGLE)
+option(MPS_BUILD_TESTS "Build the test suite" ON)
+option(MPS_BUILD_BENCH "Build the benchmarks" ON)
+option(MPS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+if(MPS_ENABLE_CUDA)
+  if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
+    set(CMAKE_CUDA_ARCHITECTURES 90)
+  endif()
+  if(NOT DEFINED CMAKE_CUDA_HOST_COMPILER)
+    set(CMAKE_CUDA_HOST_COMPILER ${CMAKE_CXX_COMPILER})
+  endif()
+  enable_language(CUDA)
+  find_package(CUDAToolkit REQUIRED)
+  # CMake 3.25 does not know nvcc's C++20 flag; tell it, so that CUDA_STANDARD 20 works.
+  set(CMAKE_CUDA20_STANDARD_COMPILE_OPTION "--std=c++20")
+  set(CMAKE_CUDA20_EXTENSION_COMPILE_OPTION "--std=c++20")
+  set(CMAKE_CUDA_STANDARD 20)
+  set(CMAKE_CUDA_STANDARD_REQUIRED ON)
+endif()
+
+if(MPS_ENABLE_OPENMP)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
+endif()
+
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+# Settings every mps target shares, host or device.
+add_library(mps_options INTERFACE)
+target_include_directories(mps_options INTERFACE ${PROJECT_SOURCE_DIR}/src)
+target_compile_options(mps_options INTERFACE
+  $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic>
+  $<$<COMPILE_LANGUAGE:CUDA>:--extended-lambda --expt-relaxed-constexpr
+    -Xcompiler=-Wall>)
+if(MPS_PRECISION STREQUAL "SINGLE")
+  target_compile_definitions(mps_options INTERFACE MPS_SINGLE_PRECISION)
+elseif(NOT MPS_PRECISION STREQUAL "DOUBLE")
+  message(FATAL_ERROR "MPS_PRECISION must be DOUBLE or SINGLE, not '${MPS_PRECISION}'")
+endif()
+if(MPS_ENABLE_OPENMP)
+  target_link_libraries(mps_options INTERFACE OpenMP::OpenMP_CXX)
+  target_compile_options(mps_options INTERFACE $<$<COMPILE_LANGUAGE:CUDA>:-Xcompiler=-fopenmp>)
+endif()
+if(MPS_ENABLE_CUDA)
+  target_compile_definitions(mps_options INTERFACE MPS_HAVE_CUDA)
+  target_link_libraries(mps_options INTERFACE CUDA::cudart)
+endif()
+if(MPS_SANITIZE)
+  target_compile_options(mps_options INTERFACE
+    $<$<COMPILE_LANGUAGE:CXX>:-fsanitize=address,undefined -fno-omit-frame-pointer>)
+  target_link_options(mps_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Kernel sources: plain C++ for g++, compiled by nvcc in the CUDA build.
+# There is no .cu twin of any physics: this is the one switch.
+function(mps_kernel_sources)
+  if(MPS_ENABLE_CUDA)
+    set_source_files_properties(${ARGN} PROPERTIES LANGUAGE CUDA)
+  endif()
+endfunction()
+
+add_subdirectory(src/mps)
+add_subdirectory(apps)
+
+if(MPS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MPS_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,6 @@
+add_library(mps_exec STATIC space.cpp memory.cpp timers.cpp host_algorithms.cpp)
+if(MPS_ENABLE_CUDA)
+  target_sources(mps_exec PRIVATE device_algorithms.cpp)
+  mps_kernel_sources(${CMAKE_CURRENT_SOURCE_DIR}/device_algorithms.cpp)
+endif()
+target_link_libraries(mps_exec PUBLIC mps_options)

@@ -1,0 +1,30 @@
+#pragma once
+// Where data lives and where loops run.
+#include <string>
+
+namespace mps::exec {
+
+enum class Backend { host, cuda };
+
+const char* to_string(Backend b);
+
+/// Parses "host" or "cuda"; returns false for anything else.
+bool parse_backend(const std::string& text, Backend& out);
+
+/// True when this binary was built with MPS_ENABLE_CUDA.
+bool cuda_compiled();
+
+/// True when CUDA is compiled in and a device can be used.
+bool cuda_device_available();
+
+/// Human-readable description of the CUDA device, or why there is none.
+std::string cuda_device_description();
+
+/// Blocks until all device work has finished (no-op on the host).
+void synchronize(Backend b);
+
+/// Number of OpenMP threads loops will use (1 without OpenMP).
+int host_threads();
+void set_host_threads(int n);
+
+}  // namespace mps::exec

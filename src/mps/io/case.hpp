@@ -1,0 +1,33 @@
+#pragma once
+// A whole case: what io/case_reader fills from TOML and the app runs.
+#include <string>
+#include <vector>
+
+#include "mps/setup/geometry.hpp"
+#include "mps/time/params.hpp"
+
+namespace mps {
+
+enum class VtuEncoding { binary, ascii };
+
+struct OutputParams {
+  std::string directory = "output";
+  std::vector<std::string> fields{"velocity", "pressure", "pnd", "kind", "free_surface", "id"};
+  VtuEncoding encoding = VtuEncoding::binary;
+  Real checkpoint_interval = 0;  ///< simulated seconds between checkpoints; 0 = none
+  int progress_interval_s = 2;   ///< wall seconds between progress lines
+};
+
+struct Case {
+  std::string source_file;  ///< path of the TOML file it came from
+  std::string name;         ///< [simulation] name, default: file stem
+  Real end_time = 1.0;
+  Real output_interval = 0.01;
+  Real start_time = 0.0;
+  int max_steps = -1;       ///< stop after this many steps (< 0: no limit)
+  SolverParams solver;
+  Geometry geometry;
+  OutputParams output;
+};
+
+}  // namespace mps
