@@ -8,6 +8,8 @@ namespace mps {
 /// complete the particle number density of the wall.
 enum class Kind : std::uint8_t { fluid = 0, wall = 1, dummy = 2 };
 
-constexpr std::uint8_t kind_code(Kind k) { return static_cast<std::uint8_t>(k); }
+constexpr std::uint8_t kind_code(Kind k) {
+  return static_cast<std::uint8_t>(k);
+}
 
 }  // namespace mps

@@ -36,9 +36,8 @@ void ParticleSet<D>::resize(std::size_t n) {
 
 template <int D>
 ParticleView<D> ParticleSet<D>::view() {
-  return ParticleView<D>{pos.view(),   vel.view(),     pressure.view(), pnd.view(),
-                         pnd_k.view(), pnd_km1.view(), kind.view(),     surface.view(),
-                         id.view(),    n_};
+  return ParticleView<D>{pos.view(),     vel.view(),  pressure.view(), pnd.view(), pnd_k.view(),
+                         pnd_km1.view(), kind.view(), surface.view(),  id.view(),  n_};
 }
 
 template <int D>
@@ -55,31 +54,31 @@ void ParticleSet<D>::copy_from(const ParticleSet& o) {
   n_ = o.n_;
 }
 
-namespace {
+namespace detail {
 
 template <class T>
 void gather_field(exec::Backend b, exec::Buffer<T>& field, exec::View<const Index> order) {
   exec::Buffer<T> moved(b, order.size());
   exec::View<T> dst = moved.view();
   exec::View<const T> src = field.cview();
-  exec::parallel_for(b, "particles_permute", order.size(),
-                     MPS_LAMBDA(std::size_t i) { dst[i] = src[order[i]]; });
+  exec::parallel_for(
+      b, "particles_permute", order.size(), MPS_LAMBDA(std::size_t i) { dst[i] = src[order[i]]; });
   field.swap(moved);
 }
 
-}  // namespace
+}  // namespace detail
 
 template <int D>
 void ParticleSet<D>::permute(exec::View<const Index> order) {
-  gather_field(backend_, pos, order);
-  gather_field(backend_, vel, order);
-  gather_field(backend_, pressure, order);
-  gather_field(backend_, pnd, order);
-  gather_field(backend_, pnd_k, order);
-  gather_field(backend_, pnd_km1, order);
-  gather_field(backend_, kind, order);
-  gather_field(backend_, surface, order);
-  gather_field(backend_, id, order);
+  detail::gather_field(backend_, pos, order);
+  detail::gather_field(backend_, vel, order);
+  detail::gather_field(backend_, pressure, order);
+  detail::gather_field(backend_, pnd, order);
+  detail::gather_field(backend_, pnd_k, order);
+  detail::gather_field(backend_, pnd_km1, order);
+  detail::gather_field(backend_, kind, order);
+  detail::gather_field(backend_, surface, order);
+  detail::gather_field(backend_, id, order);
   n_ = order.size();
 }
 
@@ -89,16 +88,17 @@ std::size_t ParticleSet<D>::compact(exec::View<const std::uint8_t> keep) {
   exec::Buffer<Index> flag(backend_, n);
   exec::Buffer<Offset> offset(backend_, n + 1);
   exec::View<Index> f = flag.view();
-  exec::parallel_for(backend_, "compact_flag", n,
-                     MPS_LAMBDA(std::size_t i) { f[i] = keep[i] != 0 ? 1 : 0; });
-  const Offset kept = exec::exclusive_scan_counts(backend_, "compact_scan", flag.cview(),
-                                                  offset.view());
+  exec::parallel_for(
+      backend_, "compact_flag", n, MPS_LAMBDA(std::size_t i) { f[i] = keep[i] != 0 ? 1 : 0; });
+  const Offset kept =
+      exec::exclusive_scan_counts(backend_, "compact_scan", flag.cview(), offset.view());
   exec::Buffer<Index> order(backend_, static_cast<std::size_t>(kept));
   exec::View<Index> o = order.view();
   exec::View<const Offset> off = offset.cview();
-  exec::parallel_for(backend_, "compact_order", n, MPS_LAMBDA(std::size_t i) {
-    if (keep[i] != 0) o[static_cast<std::size_t>(off[i])] = static_cast<Index>(i);
-  });
+  exec::parallel_for(
+      backend_, "compact_order", n, MPS_LAMBDA(std::size_t i) {
+        if (keep[i] != 0) o[static_cast<std::size_t>(off[i])] = static_cast<Index>(i);
+      });
   permute(order.cview());
   return n_;
 }

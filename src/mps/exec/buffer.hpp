@@ -20,9 +20,7 @@ struct View {
   MPS_HD T& operator[](std::size_t i) const { return ptr[i]; }
   MPS_HD std::size_t size() const { return count; }
   MPS_HD T* data() const { return ptr; }
-  MPS_HD operator View<const T>() const
-    requires(!std::is_const_v<T>)
-  {
+  MPS_HD operator View<const T>() const requires(!std::is_const_v<T>) {
     return View<const T>{ptr, count};
   }
 };

@@ -12,8 +12,9 @@ Offset device_exclusive_scan_counts(View<const Index> counts, View<Offset> offse
   const std::size_t n = counts.size();
   View<Offset> out = offsets;
   // Widen to 64 bits first so that the running sum cannot overflow.
-  parallel_for(Backend::cuda, "scan_widen", n + 1,
-               MPS_LAMBDA(std::size_t i) { out[i] = i < n ? static_cast<Offset>(counts[i]) : 0; });
+  parallel_for(
+      Backend::cuda, "scan_widen", n + 1,
+      MPS_LAMBDA(std::size_t i) { out[i] = i < n ? static_cast<Offset>(counts[i]) : 0; });
   std::size_t temp_bytes = 0;
   cuda_check(static_cast<int>(cub::DeviceScan::ExclusiveSum(nullptr, temp_bytes, out.data(),
                                                             out.data(), static_cast<int>(n + 1))),
@@ -23,9 +24,9 @@ Offset device_exclusive_scan_counts(View<const Index> counts, View<Offset> offse
                                                             out.data(), static_cast<int>(n + 1))),
              "scan");
   Offset total = 0;
-  cuda_check(static_cast<int>(cudaMemcpy(&total, out.data() + n, sizeof(Offset),
-                                         cudaMemcpyDeviceToHost)),
-             "scan total copy");
+  cuda_check(
+      static_cast<int>(cudaMemcpy(&total, out.data() + n, sizeof(Offset), cudaMemcpyDeviceToHost)),
+      "scan total copy");
   return total;
 }
 
@@ -41,9 +42,8 @@ void device_sort_pairs(View<std::uint32_t> keys, View<Index> values, int key_bit
                                                               static_cast<int>(n), 0, key_bits)),
              "radix sort size query");
   void* temp = device_scratch(temp_bytes);
-  cuda_check(static_cast<int>(
-                 cub::DeviceRadixSort::SortPairs(temp, temp_bytes, k, v, static_cast<int>(n), 0,
-                                                 key_bits)),
+  cuda_check(static_cast<int>(cub::DeviceRadixSort::SortPairs(temp, temp_bytes, k, v,
+                                                              static_cast<int>(n), 0, key_bits)),
              "radix sort");
   if (k.Current() != keys.data()) {
     copy_bytes(keys.data(), k.Current(), n * sizeof(std::uint32_t));

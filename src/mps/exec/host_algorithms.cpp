@@ -95,7 +95,8 @@ void host_sort_pairs(View<std::uint32_t> keys, View<Index> values, int key_bits)
 Offset exclusive_scan_counts(Backend b, const char* label, View<const Index> counts,
                              View<Offset> offsets) {
   if (offsets.size() != counts.size() + 1)
-    throw std::invalid_argument("exclusive_scan_counts: offsets must have counts.size() + 1 entries");
+    throw std::invalid_argument(
+        "exclusive_scan_counts: offsets must have counts.size() + 1 entries");
   ScopedTimer timer(b, label, counts.size());
   if (b == Backend::cuda) {
 #if defined(MPS_HAVE_CUDA)

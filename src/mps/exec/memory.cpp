@@ -50,8 +50,10 @@ void copy_bytes(void* dst, const void* src, std::size_t bytes) {
   if (bytes == 0) return;
 #if defined(MPS_HAVE_CUDA)
   cudaPointerAttributes a{}, c{};
-  const bool dst_dev = cudaPointerGetAttributes(&a, dst) == cudaSuccess && a.type == cudaMemoryTypeDevice;
-  const bool src_dev = cudaPointerGetAttributes(&c, src) == cudaSuccess && c.type == cudaMemoryTypeDevice;
+  const bool dst_dev =
+      cudaPointerGetAttributes(&a, dst) == cudaSuccess && a.type == cudaMemoryTypeDevice;
+  const bool src_dev =
+      cudaPointerGetAttributes(&c, src) == cudaSuccess && c.type == cudaMemoryTypeDevice;
   cudaGetLastError();  // clear any error left by querying a plain host pointer
   if (dst_dev || src_dev) {
     detail::cuda_check(static_cast<int>(cudaMemcpy(dst, src, bytes, cudaMemcpyDefault)), "copy");

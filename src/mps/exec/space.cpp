@@ -14,7 +14,9 @@
 
 namespace mps::exec {
 
-const char* to_string(Backend b) { return b == Backend::cuda ? "cuda" : "host"; }
+const char* to_string(Backend b) {
+  return b == Backend::cuda ? "cuda" : "host";
+}
 
 bool parse_backend(const std::string& text, Backend& out) {
   if (text == "host") {
@@ -54,8 +56,8 @@ std::string cuda_device_description() {
   cudaDeviceProp prop{};
   cudaGetDeviceProperties(&prop, 0);
   return std::string(prop.name) + ", sm_" + std::to_string(prop.major) +
-         std::to_string(prop.minor) + ", " +
-         std::to_string(prop.totalGlobalMem / (1024 * 1024)) + " MiB";
+         std::to_string(prop.minor) + ", " + std::to_string(prop.totalGlobalMem / (1024 * 1024)) +
+         " MiB";
 #else
   return "CUDA not compiled in (configure with -DMPS_ENABLE_CUDA=ON)";
 #endif

@@ -32,6 +32,8 @@ double Timers::total_seconds() const {
   return t;
 }
 
-void Timers::reset() { entries_.clear(); }
+void Timers::reset() {
+  entries_.clear();
+}
 
 }  // namespace mps::exec

@@ -1,1 +1,3 @@
-# filled in by the time module
+add_library(mps_time STATIC solver.cpp scheme_constants.cpp)
+mps_kernel_sources(solver.cpp)
+target_link_libraries(mps_time PUBLIC mps_operators mps_ppe)

@@ -29,6 +29,8 @@ enum class SurfaceDetection {
   pnd_distribution  ///< and the neighbour-distribution check (Khayyer et al. 2009)
 };
 
+enum class PpeSolver { cg };
+
 enum class Preconditioner { none, jacobi };
 
 enum class OutOfDomain { remove, error };
@@ -47,11 +49,11 @@ struct SolverParams {
   SourceTerm source_term = SourceTerm::kondo_koshizuka2011;
   Gradient gradient = Gradient::iribe_nakaza2011;
   SurfaceTensionModel surface_tension_model = SurfaceTensionModel::none;
-  Real relaxation = 0.2;          ///< gamma_r of the standard source term
-  Real compressibility = 0.45e-9; ///< alpha_c (1/Pa), added to the PPE diagonal
-  Real kk_beta = 0.95;            ///< beta of kondo_koshizuka2011
-  Real kk_gamma = 0.05;           ///< gamma of kondo_koshizuka2011
-  Real re_pnd = 2.1;              ///< radii as multiples of l0
+  Real relaxation = 0.2;           ///< gamma_r of the standard source term
+  Real compressibility = 0.45e-9;  ///< alpha_c (1/Pa), added to the PPE diagonal
+  Real kk_beta = 0.95;             ///< beta of kondo_koshizuka2011
+  Real kk_gamma = 0.05;            ///< gamma of kondo_koshizuka2011
+  Real re_pnd = 2.1;               ///< radii as multiples of l0
   Real re_gradient = 2.1;
   Real re_laplacian = 3.1;
   Real re_surface_tension = 3.2;
@@ -60,10 +62,11 @@ struct SolverParams {
   Real distribution_threshold = 0.2;  ///< |sum r_ij w|/(n0 l0)-type threshold, see kernels
   Real collision_distance = 0.5;      ///< multiple of l0
   Real collision_restitution = 0.2;
-  Real contact_angle_deg = 90.0;      ///< fluid-wall potential of kondo2007
-  Real gradient_det_min = 0.2;        ///< iribe_nakaza2011 falls back below this det
+  Real contact_angle_deg = 90.0;  ///< fluid-wall potential of kondo2007
+  Real gradient_det_min = 0.2;    ///< iribe_nakaza2011 falls back below this det
 
   // pressure solve
+  PpeSolver ppe_solver = PpeSolver::cg;
   Preconditioner preconditioner = Preconditioner::jacobi;
   Real ppe_tolerance = 1.0e-8;  ///< relative residual ||r|| / ||b||
   int ppe_max_iterations = 2000;
@@ -72,9 +75,9 @@ struct SolverParams {
   // time step
   Real courant = 0.2;
   Real dt_max = 1.0e-3;
-  Real dt_min = 1.0e-9;        ///< a dt below this is a collapse: the run stops
-  Real viscous_number = 0.2;   ///< dt <= c l0^2 / nu
-  Real capillary_number = 0.5; ///< dt <= c sqrt(rho l0^3 / (2 pi sigma))
+  Real dt_min = 1.0e-9;         ///< a dt below this is a collapse: the run stops
+  Real viscous_number = 0.2;    ///< dt <= c l0^2 / nu
+  Real capillary_number = 0.5;  ///< dt <= c sqrt(rho l0^3 / (2 pi sigma))
 
   // domain: particles leaving it are removed or stop the run
   std::array<Real, 3> domain_min{-1e30, -1e30, -1e30};

@@ -1,0 +1,59 @@
+#pragma once
+// Inter-particle potential surface tension of Kondo, Koshizuka, Suzuki &
+// Takimoto, "Surface tension model using inter-particle force in particle
+// method", ASME/JSME FEDSM2007 (eqs. 7-8 of the paper):
+//   P(r) = C p(r),  p(r) = 1/3 (r - 3/2 l0 + 1/2 re)(r - re)^2  (r < re),
+// so that -dP/dr = -C (r - l0)(r - re): repulsive below l0, attractive up to re.
+// C follows from sigma by the energy of cutting a perfect lattice in two
+// (mps-formulas.md section 3.2): C S = 2 sigma l0^(d-1), the 2 because a cut
+// makes two surfaces (settled by the Laplace-pressure test).
+#include <cmath>
+
+#include "mps/core/vec.hpp"
+
+namespace mps::kernels {
+
+/// Shape of the potential, p(r), in absolute units.
+MPS_HD inline Real kondo2007_potential(Real r, Real l0, Real re) {
+  if (r >= re) return Real(0);
+  return (r - Real(1.5) * l0 + Real(0.5) * re) * (r - re) * (r - re) / Real(3);
+}
+
+/// Force on i from j, along r_ij (towards j), divided by C.
+template <int D>
+MPS_HD inline Vec<D> kondo2007_pair_force(const Vec<D>& rij, Real r, Real l0, Real re) {
+  if (r >= re || r <= Real(0)) return Vec<D>::zero();
+  return rij * (-(r - l0) * (r - re) / r);
+}
+
+/// Lattice sum S / l0^3: one column of particles on one side of a plane
+/// against every particle on the other side (TaroOmura/mps's loop).
+inline double kondo2007_lattice_sum(int dim, double re_over_l0) {
+  const int m = static_cast<int>(std::ceil(re_over_l0)) + 1;
+  double s = 0;
+  const int kz = dim == 3 ? m : 0;
+  for (int xi = 1; xi <= m; ++xi)
+    for (int xj = -m; xj <= 0; ++xj)
+      for (int y = -m; y <= m; ++y)
+        for (int z = -kz; z <= kz; ++z) {
+          const double dx = xi - xj;
+          const double r = std::sqrt(dx * dx + double(y * y) + double(z * z));
+          if (r < re_over_l0)
+            s += (r - 1.5 + 0.5 * re_over_l0) * (r - re_over_l0) * (r - re_over_l0) / 3.0;
+        }
+  return s;
+}
+
+/// C (N/m^2 in 3D; N/m^3 per unit depth in 2D) for surface tension sigma.
+inline double kondo2007_coefficient(int dim, double sigma, double l0, double re_over_l0) {
+  const double s = kondo2007_lattice_sum(dim, re_over_l0) * l0 * l0 * l0;
+  return 2.0 * sigma * std::pow(l0, dim - 1) / s;
+}
+
+/// Fluid-wall coefficient from Young-Dupre: C_fw = (1 + cos theta)/2 C.
+inline double kondo2007_wall_coefficient(double c_fluid, double contact_angle_deg) {
+  const double pi = 3.14159265358979323846;
+  return 0.5 * (1.0 + std::cos(contact_angle_deg * pi / 180.0)) * c_fluid;
+}
+
+}  // namespace mps::kernels

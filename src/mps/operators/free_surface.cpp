@@ -1,0 +1,39 @@
+#include "mps/kernels/free_surface.hpp"
+#include "mps/exec/parallel.hpp"
+#include "mps/kernels/weight.hpp"
+#include "mps/operators/operators.hpp"
+
+namespace mps::ops {
+
+template <int D>
+std::size_t detect_free_surface(exec::Backend b, ParticleView<D> p, NeighborList nl,
+                                const SolverParams& s, const SchemeConstants& c) {
+  const Real n0 = c.n0_pnd;
+  const Real beta = s.surface_threshold;
+  const bool distribution = s.surface_detection == SurfaceDetection::pnd_distribution;
+  const Real re = c.re_pnd;
+  const Real l0 = c.l0;
+  const Real threshold = s.distribution_threshold;
+  return exec::reduce_sum<std::size_t>(
+      b, "free_surface", p.n, MPS_LAMBDA(std::size_t i) {
+        bool surface = !p.is_dummy(i) && kernels::is_surface_by_pnd(p.pnd[i], n0, beta);
+        if (surface && distribution) {
+          const Vec<D> xi = p.pos[i];
+          Vec<D> offset_sum = Vec<D>::zero();
+          for (Offset k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
+            const Vec<D> rij = p.pos[nl.index[k]] - xi;
+            offset_sum += rij * kernels::weight(norm(rij), re);
+          }
+          surface = kernels::is_surface_by_distribution(offset_sum, n0, l0, threshold);
+        }
+        p.surface[i] = surface ? 1 : 0;
+        return std::size_t(surface ? 1 : 0);
+      });
+}
+
+template std::size_t detect_free_surface<2>(exec::Backend, ParticleView<2>, NeighborList,
+                                            const SolverParams&, const SchemeConstants&);
+template std::size_t detect_free_surface<3>(exec::Backend, ParticleView<3>, NeighborList,
+                                            const SolverParams&, const SchemeConstants&);
+
+}  // namespace mps::ops

@@ -1,0 +1,60 @@
+#pragma once
+// Thin drivers of the MPS step: each loops over particles and their CSR
+// neighbours and calls the pure kernels of src/mps/kernels. All gather: a
+// launch writes only entries of particle i. Each operator filters the shared
+// neighbour list (built for the largest radius) by its own radius.
+#include <cstddef>
+
+#include "mps/core/particle_set.hpp"
+#include "mps/exec/buffer.hpp"
+#include "mps/neighbor/neighbor_search.hpp"
+#include "mps/time/params.hpp"
+#include "mps/time/scheme_constants.hpp"
+
+namespace mps::ops {
+
+/// out[i] = sum_j w(r_ij, re) over every neighbour kind.
+template <int D>
+void compute_pnd(exec::Backend b, ParticleView<D> p, NeighborList nl, Real re,
+                 exec::View<Real> out);
+
+/// Explicit acceleration of fluid particles: gravity + nu <lap u> + the
+/// kondo2007 force / m (when c.st_coefficient != 0). Zero elsewhere.
+template <int D>
+void explicit_acceleration(exec::Backend b, ParticleView<D> p, NeighborList nl,
+                           const SolverParams& s, const SchemeConstants& c, exec::View<Vec<D>> acc);
+
+/// u* = u + dt a, r* = r + dt u* for fluid particles.
+template <int D>
+void predict(exec::Backend b, ParticleView<D> p, exec::View<const Vec<D>> acc, Real dt);
+
+/// Collision model; scratch has n entries. Returns the number of particles
+/// whose velocity changed.
+template <int D>
+std::size_t collide(exec::Backend b, ParticleView<D> p, NeighborList nl, const SolverParams& s,
+                    const SchemeConstants& c, Real dt, exec::View<Vec<D>> scratch);
+
+/// Sets p.surface from p.pnd (n*); returns the number of surface particles.
+template <int D>
+std::size_t detect_free_surface(exec::Backend b, ParticleView<D> p, NeighborList nl,
+                                const SolverParams& s, const SchemeConstants& c);
+
+/// pmin[i] = min(p_i, p_j over non-dummy j within re_gradient).
+template <int D>
+void minimum_pressure(exec::Backend b, ParticleView<D> p, NeighborList nl, const SchemeConstants& c,
+                      exec::View<Real> pmin);
+
+/// grad[i] for fluid particles with the chosen model; fallback[i] = 1 where
+/// iribe_nakaza2011 fell back to the standard gradient. Returns the count.
+template <int D>
+std::size_t pressure_gradient(exec::Backend b, ParticleView<D> p, NeighborList nl,
+                              const SolverParams& s, const SchemeConstants& c,
+                              exec::View<const Real> pmin, exec::View<Vec<D>> grad,
+                              exec::View<std::uint8_t> fallback);
+
+/// u += dt a', r += dt^2 a' with a' = -grad / rho, fluid only.
+template <int D>
+void correct(exec::Backend b, ParticleView<D> p, exec::View<const Vec<D>> grad, Real density,
+             Real dt);
+
+}  // namespace mps::ops

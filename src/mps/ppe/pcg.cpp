@@ -1,0 +1,101 @@
+#include "mps/ppe/pcg.hpp"
+
+#include <cmath>
+
+#include "mps/exec/parallel.hpp"
+
+namespace mps::ppe {
+
+namespace detail {
+
+struct Sum2 {
+  Real a = 0, b = 0;
+  MPS_HD Sum2 operator+(const Sum2& o) const { return Sum2{a + o.a, b + o.b}; }
+};
+
+MPS_HD inline Real row_times(const CsrView& m, std::size_t i, const Real* x) {
+  Real s = 0;
+  for (Offset k = m.row_ptr[i]; k < m.row_ptr[i + 1]; ++k) s += m.val[k] * x[m.col[k]];
+  return s;
+}
+
+}  // namespace detail
+
+void spmv(exec::Backend b, const CsrView& a, exec::View<const Real> x, exec::View<Real> y) {
+  const CsrView m = a;
+  exec::parallel_for(
+      b, "ppe_spmv", m.rows,
+      MPS_LAMBDA(std::size_t i) { y[i] = detail::row_times(m, i, x.data()); });
+}
+
+SolveResult PcgSolver::solve(const CsrView& a, exec::View<const Real> rhs, exec::View<Real> x,
+                             exec::View<const Real> inv_diag, Real tolerance, int max_iterations) {
+  const std::size_t n = a.rows;
+  r_.resize(n);
+  z_.resize(n);
+  p_.resize(n);
+  q_.resize(n);
+  exec::View<Real> r = r_.view(), z = z_.view(), p = p_.view(), q = q_.view();
+  const CsrView m = a;
+  const bool precond = inv_diag.size() == n && n > 0;
+  const exec::Backend b = backend_;
+  using detail::Sum2;
+
+  const Real bnorm = std::sqrt(exec::reduce_sum<Real>(
+      b, "pcg_norm_b", n, MPS_LAMBDA(std::size_t i) { return rhs[i] * rhs[i]; }));
+  SolveResult result;
+  if (bnorm == Real(0)) {
+    exec::parallel_for(
+        b, "pcg_zero", n, MPS_LAMBDA(std::size_t i) { x[i] = 0; });
+    result.converged = true;
+    return result;
+  }
+  Sum2 s = exec::reduce_sum<Sum2>(
+      b, "pcg_init", n, MPS_LAMBDA(std::size_t i) {
+        const Real ri = rhs[i] - detail::row_times(m, i, x.data());
+        const Real zi = precond ? inv_diag[i] * ri : ri;
+        r[i] = ri;
+        z[i] = zi;
+        p[i] = zi;
+        return Sum2{ri * zi, ri * ri};
+      });
+  Real rz = s.a;
+  result.relative_residual = std::sqrt(s.b) / bnorm;
+  if (result.relative_residual <= tolerance) {
+    result.converged = true;
+    return result;
+  }
+  for (int it = 1; it <= max_iterations; ++it) {
+    const Real pq = exec::reduce_sum<Real>(
+        b, "pcg_spmv_dot", n, MPS_LAMBDA(std::size_t i) {
+          const Real qi = detail::row_times(m, i, p.data());
+          q[i] = qi;
+          return p[i] * qi;
+        });
+    if (!(pq > Real(0))) break;  // not SPD or breakdown: report as unconverged
+    const Real alpha = rz / pq;
+    s = exec::reduce_sum<Sum2>(
+        b, "pcg_update", n, MPS_LAMBDA(std::size_t i) {
+          x[i] += alpha * p[i];
+          const Real ri = r[i] - alpha * q[i];
+          const Real zi = precond ? inv_diag[i] * ri : ri;
+          r[i] = ri;
+          z[i] = zi;
+          return Sum2{ri * zi, ri * ri};
+        });
+    result.iterations = it;
+    result.relative_residual = std::sqrt(s.b) / bnorm;
+    if (!std::isfinite(result.relative_residual)) break;
+    if (result.relative_residual <= tolerance) {
+      result.converged = true;
+      break;
+    }
+    const Real beta = s.a / rz;
+    rz = s.a;
+    exec::parallel_for(
+        b, "pcg_direction", n, MPS_LAMBDA(std::size_t i) { p[i] = z[i] + beta * p[i]; });
+  }
+  return result;
+}
+
+}  // namespace mps::ppe

@@ -1,0 +1,264 @@
+#include "mps/time/solver.hpp"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "mps/exec/parallel.hpp"
+#include "mps/operators/operators.hpp"
+#include "mps/time/divergence_error.hpp"
+
+namespace mps {
+
+namespace detail {
+
+/// Index of the first particle with a non-finite position, velocity or
+/// pressure, or n if there is none.
+template <int D>
+std::size_t first_non_finite(exec::Backend b, ParticleView<D> p) {
+  return exec::reduce_min<std::size_t>(
+      b, "check_finite", p.n, MPS_LAMBDA(std::size_t i) {
+        bool ok = std::isfinite(p.pressure[i]);
+        for (int d = 0; d < D; ++d)
+          ok = ok && std::isfinite(p.pos[i][d]) && std::isfinite(p.vel[i][d]);
+        return ok ? p.n : i;
+      });
+}
+
+/// keep[i] = 0 for fluid particles outside [lo, hi]; returns how many.
+template <int D>
+std::size_t mark_escaped(exec::Backend b, ParticleView<D> p, Vec<D> lo, Vec<D> hi,
+                         exec::View<std::uint8_t> keep) {
+  return exec::reduce_sum<std::size_t>(
+      b, "domain_check", p.n, MPS_LAMBDA(std::size_t i) {
+        bool inside = true;
+        for (int d = 0; d < D; ++d) inside = inside && p.pos[i][d] >= lo[d] && p.pos[i][d] <= hi[d];
+        keep[i] = inside ? 1 : 0;
+        return std::size_t(inside ? 0 : 1);
+      });
+}
+
+template <int D>
+Real max_fluid_speed(exec::Backend b, ParticleView<D> p) {
+  return std::sqrt(exec::reduce_max<Real>(
+      b, "max_speed", p.n,
+      MPS_LAMBDA(std::size_t i) { return p.is_fluid(i) ? norm2(p.vel[i]) : Real(0); }));
+}
+
+template <int D>
+Real kinetic_energy(exec::Backend b, ParticleView<D> p, Real mass) {
+  return Real(0.5) * mass *
+         exec::reduce_sum<Real>(
+             b, "kinetic_energy", p.n,
+             MPS_LAMBDA(std::size_t i) { return p.is_fluid(i) ? norm2(p.vel[i]) : Real(0); });
+}
+
+/// Mean |n* - n0| / n0 over fluid particles off the free surface.
+struct MeanAcc {
+  Real sum = 0, count = 0;
+  MPS_HD MeanAcc operator+(const MeanAcc& o) const { return MeanAcc{sum + o.sum, count + o.count}; }
+};
+
+template <int D>
+Real mean_pnd_error(exec::Backend b, ParticleView<D> p, Real n0) {
+  using Acc = MeanAcc;
+  const Acc a = exec::reduce_sum<Acc>(
+      b, "pnd_error", p.n, MPS_LAMBDA(std::size_t i) {
+        if (!p.is_fluid(i) || p.surface[i] != 0) return Acc{};
+        return Acc{std::fabs(p.pnd[i] - n0) / n0, Real(1)};
+      });
+  return a.count > 0 ? a.sum / a.count : Real(0);
+}
+
+template <int D>
+void clamp_pressure(exec::Backend b, ParticleView<D> p) {
+  exec::parallel_for(
+      b, "pressure_clamp", p.n, MPS_LAMBDA(std::size_t i) {
+        if (p.pressure[i] < Real(0) || p.is_dummy(i)) p.pressure[i] = 0;
+      });
+}
+
+/// n^{k-1} <- n^k, n^k <- PND at the corrected positions.
+template <int D>
+void shift_pnd_history(exec::Backend b, ParticleView<D> p, exec::View<const Real> pnd_new) {
+  exec::parallel_for(
+      b, "pnd_history", p.n, MPS_LAMBDA(std::size_t i) {
+        p.pnd_km1[i] = p.pnd_k[i];
+        p.pnd_k[i] = pnd_new[i];
+      });
+}
+
+template <int D>
+void start_pnd_history(exec::Backend b, ParticleView<D> p) {
+  exec::parallel_for(
+      b, "pnd_history_init", p.n, MPS_LAMBDA(std::size_t i) {
+        p.pnd_k[i] = p.pnd[i];
+        p.pnd_km1[i] = p.pnd[i];
+      });
+}
+
+template <int D>
+Vec<D> to_vec(const std::array<Real, 3>& a) {
+  Vec<D> v;
+  for (int d = 0; d < D; ++d) v[d] = a[static_cast<std::size_t>(d)];
+  return v;
+}
+
+}  // namespace detail
+
+template <int D>
+Solver<D>::Solver(const SolverParams& params, ParticleSet<D>& particles, double start_time,
+                  long start_step)
+    : params_(params),
+      constants_(make_scheme_constants(params)),
+      particles_(particles),
+      backend_(particles.backend()),
+      neighbors_(particles.backend()),
+      system_(particles.backend()),
+      pcg_(particles.backend()),
+      vec_scratch_(particles.backend()),
+      real_scratch_(particles.backend()),
+      flag_scratch_(particles.backend()),
+      time_(start_time),
+      step_(start_step) {}
+
+template <int D>
+void Solver<D>::initialize(bool fresh_history) {
+  neighbors_.update(particles_, constants_.re_max, true);
+  ParticleView<D> p = particles_.view();
+  ops::compute_pnd(backend_, p, neighbors_.list(), constants_.re_pnd, p.pnd);
+  if (fresh_history) detail::start_pnd_history(backend_, p);
+  ops::detect_free_surface(backend_, p, neighbors_.list(), params_, constants_);
+  max_speed_ = detail::max_fluid_speed(backend_, p);
+}
+
+template <int D>
+Real Solver<D>::next_dt() const {
+  const Real l0 = constants_.l0;
+  Real dt = params_.dt_max;
+  if (max_speed_ > Real(0)) dt = std::fmin(dt, params_.courant * l0 / max_speed_);
+  if (params_.kinematic_viscosity > Real(0))
+    dt = std::fmin(dt, params_.viscous_number * l0 * l0 / params_.kinematic_viscosity);
+  if (params_.surface_tension_model != SurfaceTensionModel::none && params_.surface_tension > 0) {
+    const Real pi = Real(3.14159265358979323846);
+    dt = std::fmin(dt,
+                   params_.capillary_number * std::sqrt(params_.density * l0 * l0 * l0 /
+                                                        (Real(2) * pi * params_.surface_tension)));
+  }
+  return dt;
+}
+
+template <int D>
+StepReport Solver<D>::step() {
+  const exec::Backend b = backend_;
+  const Real dt = next_dt();
+  if (!(dt >= params_.dt_min))
+    throw DivergenceError("time step collapsed to dt = " + std::to_string(dt) +
+                              " s (dt_min = " + std::to_string(params_.dt_min) + " s)",
+                          step_, time_);
+  StepReport rep;
+  const std::size_t n0 = particles_.size();
+  vec_scratch_.resize(n0);
+
+  // Explicit part on the list of the previous search (the positions have
+  // moved only by the pressure correction since, O(dt^2)).
+  ops::explicit_acceleration(b, particles_.view(), neighbors_.list(), params_, constants_,
+                             vec_scratch_.view());
+  ops::predict(b, particles_.view(), vec_scratch_.cview(), dt);
+
+  rep.removed_particles = remove_escaped();
+
+  neighbors_.update(particles_, constants_.re_max, true);
+  const NeighborList nl = neighbors_.list();
+  const std::size_t n = particles_.size();
+  vec_scratch_.resize(n);
+  real_scratch_.resize(n);
+  flag_scratch_.resize(n);
+  ParticleView<D> p = particles_.view();
+
+  rep.collisions = ops::collide(b, p, nl, params_, constants_, dt, vec_scratch_.view());
+  ops::compute_pnd(b, p, nl, constants_.re_pnd, p.pnd);
+  rep.surface_particles = ops::detect_free_surface(b, p, nl, params_, constants_);
+
+  system_.assemble(p, nl, params_, constants_, dt);
+  const ppe::SolveResult solve =
+      pcg_.solve(system_.matrix().view(), system_.rhs(), p.pressure,
+                 params_.preconditioner == Preconditioner::jacobi ? system_.inv_diag()
+                                                                  : exec::View<const Real>{},
+                 params_.ppe_tolerance, params_.ppe_max_iterations);
+  rep.ppe_iterations = solve.iterations;
+  rep.ppe_residual = solve.relative_residual;
+  rep.ppe_converged = solve.converged;
+  consecutive_ppe_failures_ = solve.converged ? 0 : consecutive_ppe_failures_ + 1;
+  detail::clamp_pressure(b, p);
+
+  ops::minimum_pressure(b, p, nl, constants_, real_scratch_.view());
+  rep.gradient_fallbacks =
+      ops::pressure_gradient(b, p, nl, params_, constants_, real_scratch_.cview(),
+                             vec_scratch_.view(), flag_scratch_.view());
+  ops::correct(b, p, vec_scratch_.cview(), params_.density, dt);
+  rep.mean_pnd_error = detail::mean_pnd_error(b, p, constants_.n0_pnd);
+
+  // n^{k+1} for the next step's kondo_koshizuka2011 source term.
+  ops::compute_pnd(b, p, nl, constants_.re_pnd, real_scratch_.view());
+  detail::shift_pnd_history(b, p, real_scratch_.cview());
+
+  time_ += dt;
+  ++step_;
+  check_state();
+  if (consecutive_ppe_failures_ > params_.ppe_max_failures)
+    throw DivergenceError("the pressure solve failed to converge in " +
+                              std::to_string(consecutive_ppe_failures_) +
+                              " consecutive steps (last relative residual " +
+                              std::to_string(solve.relative_residual) + ")",
+                          step_, time_);
+
+  max_speed_ = detail::max_fluid_speed(b, p);
+  rep.step = step_;
+  rep.time = time_;
+  rep.dt = dt;
+  rep.particles = n;
+  rep.max_speed = max_speed_;
+  rep.kinetic_energy = detail::kinetic_energy(b, p, constants_.particle_mass);
+  return rep;
+}
+
+template <int D>
+void Solver<D>::check_state() {
+  const std::size_t bad = detail::first_non_finite(backend_, particles_.view());
+  if (bad < particles_.size()) {
+    const std::int64_t id = exec::read_element(particles_.id, bad);
+    throw DivergenceError(
+        "particle " + std::to_string(id) + " has a non-finite position, velocity or pressure",
+        step_, time_, id);
+  }
+}
+
+template <int D>
+std::size_t Solver<D>::remove_escaped() {
+  const std::size_t n = particles_.size();
+  flag_scratch_.resize(n);
+  const std::size_t escaped =
+      detail::mark_escaped(backend_, particles_.view(), detail::to_vec<D>(params_.domain_min),
+                           detail::to_vec<D>(params_.domain_max), flag_scratch_.view());
+  if (escaped == 0) return 0;
+  if (params_.out_of_domain == OutOfDomain::error) {
+    std::int64_t id = -1;
+    const std::vector<std::uint8_t> keep = exec::to_host_vector(flag_scratch_);
+    for (std::size_t i = 0; i < n; ++i)
+      if (keep[i] == 0) {
+        id = exec::read_element(particles_.id, i);
+        break;
+      }
+    throw DivergenceError(
+        std::to_string(escaped) + " particle(s) left the domain, first id " + std::to_string(id),
+        step_, time_, id);
+  }
+  particles_.compact(flag_scratch_.cview());
+  return escaped;
+}
+
+template class Solver<2>;
+template class Solver<3>;
+
+}  // namespace mps

@@ -1,0 +1,59 @@
+#pragma once
+// The semi-implicit MPS time step (Koshizuka & Oka 1996, with the paper's
+// choices of source term and gradient):
+//   explicit forces -> u*, r* -> neighbour search -> collision -> n* and
+//   free surface -> PPE assemble + solve -> p >= 0 -> gradient -> u, r.
+#include <cstddef>
+
+#include "mps/core/particle_set.hpp"
+#include "mps/neighbor/neighbor_search.hpp"
+#include "mps/ppe/pcg.hpp"
+#include "mps/ppe/pressure_system.hpp"
+#include "mps/time/params.hpp"
+#include "mps/time/scheme_constants.hpp"
+#include "mps/time/step_report.hpp"
+
+namespace mps {
+
+template <int D>
+class Solver {
+ public:
+  /// particles must already live in the backend b.
+  Solver(const SolverParams& params, ParticleSet<D>& particles, double start_time, long start_step);
+
+  /// Neighbour search and PND at t0. With fresh_history the PND history of
+  /// kondo_koshizuka2011 starts at the current PND (a restart keeps its own).
+  void initialize(bool fresh_history = true);
+
+  StepReport step();
+
+  /// The dt the next step will take (Courant, viscous and capillary limits).
+  Real next_dt() const;
+
+  double time() const { return time_; }
+  long step_count() const { return step_; }
+  const SchemeConstants& constants() const { return constants_; }
+  const SolverParams& params() const { return params_; }
+  ParticleSet<D>& particles() { return particles_; }
+
+ private:
+  void check_state();
+  std::size_t remove_escaped();
+
+  SolverParams params_;
+  SchemeConstants constants_;
+  ParticleSet<D>& particles_;
+  exec::Backend backend_;
+  NeighborSearch<D> neighbors_;
+  ppe::PressureSystem<D> system_;
+  ppe::PcgSolver pcg_;
+  exec::Buffer<Vec<D>> vec_scratch_;
+  exec::Buffer<Real> real_scratch_;
+  exec::Buffer<std::uint8_t> flag_scratch_;
+  double time_ = 0;
+  long step_ = 0;
+  int consecutive_ppe_failures_ = 0;
+  Real max_speed_ = 0;
+};
+
+}  // namespace mps

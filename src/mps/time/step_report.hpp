@@ -1,0 +1,26 @@
+#pragma once
+#include <cstddef>
+
+#include "mps/exec/config.hpp"
+
+namespace mps {
+
+/// What one time step did; one row of stats.csv.
+struct StepReport {
+  long step = 0;
+  double time = 0;  ///< simulated time at the end of the step
+  Real dt = 0;
+  std::size_t particles = 0;
+  int ppe_iterations = 0;
+  Real ppe_residual = 0;
+  bool ppe_converged = true;
+  Real kinetic_energy = 0;
+  Real max_speed = 0;
+  std::size_t surface_particles = 0;
+  std::size_t gradient_fallbacks = 0;
+  std::size_t collisions = 0;
+  std::size_t removed_particles = 0;  ///< left the domain during this step
+  Real mean_pnd_error = 0;            ///< mean |n* - n0| / n0 over fluid particles off the surface
+};
+
+}  // namespace mps

@@ -1,0 +1,2 @@
+mps_add_gtest(NAME mps_kernel_tests SOURCES test_kernels.cpp LIBS mps_kernels)
+mps_add_gtest(NAME mps_exec_tests SOURCES test_exec.cpp LIBS mps_exec)
