@@ -1,1 +1,3 @@
-# filled in by the neighbor module
+add_library(mps_neighbor STATIC neighbor_search.cpp)
+mps_kernel_sources(${CMAKE_CURRENT_SOURCE_DIR}/neighbor_search.cpp)
+target_link_libraries(mps_neighbor PUBLIC mps_core)

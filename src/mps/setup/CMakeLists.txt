@@ -1,1 +1,3 @@
-# filled in by the setup module
+# Host-only (g++ in every configuration): initial particles from primitives.
+add_library(mps_setup STATIC particle_builder.cpp)
+target_link_libraries(mps_setup PUBLIC mps_core)

@@ -1,6 +1,7 @@
 #pragma once
 // Geometry primitives of a case, as read from [[geometry.*]] tables.
 #include <array>
+#include <cstddef>
 #include <vector>
 
 #include "mps/exec/config.hpp"
@@ -43,6 +44,8 @@ struct Geometry {
   std::vector<FluidSphere> fluid_spheres;
   std::vector<Container> containers;
   std::vector<WallBox> wall_boxes;
+  /// build_particles refuses (before allocating) a geometry with more particles.
+  std::size_t max_particles = 200000000;
 };
 
 }  // namespace mps

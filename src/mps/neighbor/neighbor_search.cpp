@@ -1,0 +1,289 @@
+// Kernel source: compiled by nvcc in the CUDA build (see CMakeLists.txt).
+#include "mps/neighbor/neighbor_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "mps/exec/algorithms.hpp"
+#include "mps/exec/parallel.hpp"
+
+namespace mps {
+
+namespace neighbor_detail {
+
+template <int D>
+struct BBox {
+  Vec<D> lo, hi;
+};
+
+template <int D>
+struct BBoxMerge {
+  MPS_HD BBox<D> operator()(const BBox<D>& a, const BBox<D>& b) const {
+    BBox<D> r;
+    for (int d = 0; d < D; ++d) {
+      // NaN coordinates never win a comparison, so they are ignored.
+      r.lo[d] = b.lo[d] < a.lo[d] ? b.lo[d] : a.lo[d];
+      r.hi[d] = a.hi[d] < b.hi[d] ? b.hi[d] : a.hi[d];
+    }
+    return r;
+  }
+};
+
+/// Visits the particles of the 3^D cells around particle i that lie closer
+/// than the radius. A row of cells along x is contiguous in sorted order, so
+/// each row is one range [cell_off[first], cell_off[last + 1]).
+template <int D>
+struct Query {
+  CellGrid<D> grid;
+  exec::View<const Vec<D>> pos;
+  exec::View<const Index> cell_off;
+  exec::View<const Index> order;  ///< sorted slot -> particle; unused when reordered
+  int reordered;
+  Real r2;
+
+  template <class F>
+  MPS_HD void row(std::size_t i, const Vec<D>& pi, int c[D], int x0, int x1, F& f) const {
+    c[0] = x0;
+    const Index a = cell_off[grid.linear(c)];
+    c[0] = x1;
+    const Index b = cell_off[static_cast<std::size_t>(grid.linear(c)) + 1];
+    for (Index k = a; k < b; ++k) {
+      const Index j = reordered ? k : order[static_cast<std::size_t>(k)];
+      if (static_cast<std::size_t>(j) == i) continue;
+      const Vec<D> rij = pos[static_cast<std::size_t>(j)] - pi;
+      if (norm2(rij) < r2) f(j);
+    }
+  }
+
+  template <class F>
+  MPS_HD void for_each(std::size_t i, F& f) const {
+    const Vec<D> pi = pos[i];
+    int c[D];
+    grid.coords(pi, c);
+    int lo[D], hi[D];
+    for (int d = 0; d < D; ++d) {
+      lo[d] = c[d] > 0 ? c[d] - 1 : 0;
+      hi[d] = c[d] + 1 < grid.dims[d] ? c[d] + 1 : grid.dims[d] - 1;
+    }
+    int cc[D];
+    if constexpr (D == 2) {
+      for (int y = lo[1]; y <= hi[1]; ++y) {
+        cc[1] = y;
+        row(i, pi, cc, lo[0], hi[0], f);
+      }
+    } else {
+      for (int z = lo[2]; z <= hi[2]; ++z) {
+        cc[2] = z;
+        for (int y = lo[1]; y <= hi[1]; ++y) {
+          cc[1] = y;
+          row(i, pi, cc, lo[0], hi[0], f);
+        }
+      }
+    }
+  }
+};
+
+struct CountFn {
+  Index n = 0;
+  MPS_HD void operator()(Index) { ++n; }
+};
+
+struct FillFn {
+  Index* out;
+  Index cap;
+  Index m = 0;
+  MPS_HD void operator()(Index j) {
+    if (m < cap) out[m] = j;
+    ++m;
+  }
+};
+
+inline int bits_for(std::uint64_t values) {
+  int bits = 1;
+  while (bits < 32 && (std::uint64_t{1} << bits) < values) ++bits;
+  return bits;
+}
+
+}  // namespace neighbor_detail
+
+template <int D>
+CellGrid<D> make_cell_grid(const Vec<D>& lo, const Vec<D>& hi, Real radius, std::size_t n) {
+  CellGrid<D> g;
+  g.origin = lo;
+  bool finite = true;
+  for (int d = 0; d < D; ++d) {
+    const double e = static_cast<double>(hi[d]) - static_cast<double>(lo[d]);
+    if (!std::isfinite(e) || !std::isfinite(static_cast<double>(lo[d]))) finite = false;
+  }
+  if (!finite) {
+    // Infinite coordinates: one cell holds everything (correct, if slow).
+    g.origin = Vec<D>::zero();
+    g.h = std::numeric_limits<Real>::max();
+    g.inv_h = 0;
+    for (int d = 0; d < D; ++d) g.dims[d] = 1;
+    return g;
+  }
+  const double max_cells = std::min(std::max(8.0 * static_cast<double>(n), 4096.0), 2147483647.0);
+  const double eps = static_cast<double>(std::numeric_limits<Real>::epsilon());
+  double h = static_cast<double>(radius);
+  double dims[D];
+  auto compute_dims = [&](double hh) {
+    double total = 1;
+    for (int d = 0; d < D; ++d) {
+      const double e = std::max(0.0, static_cast<double>(hi[d]) - static_cast<double>(lo[d]));
+      dims[d] = std::floor(e / hh) + 1;
+      total *= dims[d];
+    }
+    return total;
+  };
+  double total = compute_dims(h);
+  for (int iter = 0; total > max_cells && iter < 200; ++iter) {
+    h *= std::pow(total / max_cells, 1.0 / D) * 1.001;
+    total = compute_dims(h);
+  }
+  // Margin against round-off in the cell coordinates: two points closer than
+  // the radius must never be two cells apart.
+  double max_dim = 1;
+  for (int d = 0; d < D; ++d) max_dim = std::max(max_dim, dims[d]);
+  h *= 1.0 + std::max(1e-9, 16.0 * eps * (max_dim + 1));
+  compute_dims(h);
+  g.h = static_cast<Real>(h);
+  g.inv_h = static_cast<Real>(1.0 / h);
+  for (int d = 0; d < D; ++d) g.dims[d] = static_cast<int>(dims[d]);
+  return g;
+}
+
+template <int D>
+NeighborSearch<D>::NeighborSearch(exec::Backend b)
+    : backend_(b), keys_(b), order_(b), cell_offsets_(b), counts_(b), offsets_(b, 1), index_(b) {
+  offsets_.fill_zero();
+}
+
+template <int D>
+void NeighborSearch<D>::update(ParticleSet<D>& p, Real radius, bool reorder) {
+  using namespace neighbor_detail;
+  if (p.backend() != backend_)
+    throw std::invalid_argument("NeighborSearch::update: particles live in another backend");
+  if (!(radius > Real(0)) || !std::isfinite(static_cast<double>(radius)))
+    throw std::invalid_argument("NeighborSearch::update: radius must be positive and finite");
+  const std::size_t n = p.size();
+  if (n > static_cast<std::size_t>(std::numeric_limits<Index>::max()))
+    throw std::invalid_argument("NeighborSearch::update: too many particles for 32-bit indices");
+  const exec::Backend b = backend_;
+  n_ = n;
+  radius_ = radius;
+
+  // 1. Bounding box and grid.
+  CellGrid<D> grid;
+  if (n == 0) {
+    for (int d = 0; d < D; ++d) grid.dims[d] = 1;
+  } else {
+    exec::View<const Vec<D>> pos0 = p.pos.cview();
+    BBox<D> init;
+    init.lo = Vec<D>::filled(std::numeric_limits<Real>::max());
+    init.hi = Vec<D>::filled(std::numeric_limits<Real>::lowest());
+    const BBox<D> box = exec::reduce<BBox<D>>(
+        b, "neighbor_bbox", n,
+        MPS_LAMBDA(std::size_t i)->BBox<D> {
+          BBox<D> r;
+          r.lo = pos0[i];
+          r.hi = pos0[i];
+          return r;
+        },
+        BBoxMerge<D>{}, init);
+    Vec<D> lo = box.lo, hi = box.hi;
+    for (int d = 0; d < D; ++d)
+      if (hi[d] < lo[d]) lo[d] = hi[d] = 0;  // every coordinate NaN
+    grid = make_cell_grid<D>(lo, hi, radius, n);
+  }
+  grid_ = grid;
+  const std::uint32_t ncells = grid.num_cells();
+
+  // 2. Cell ids, stable sort by cell.
+  keys_.resize(n);
+  order_.resize(n);
+  {
+    exec::View<std::uint32_t> keys = keys_.view();
+    exec::View<Index> order = order_.view();
+    exec::View<const Vec<D>> pos = p.pos.cview();
+    exec::parallel_for(
+        b, "neighbor_cell_ids", n, MPS_LAMBDA(std::size_t i) {
+          keys[i] = grid.cell_id(pos[i]);
+          order[i] = static_cast<Index>(i);
+        });
+    exec::sort_pairs(b, "neighbor_sort", keys, order, bits_for(ncells));
+  }
+
+  // 3. Optional permutation into cell order: afterwards sorted slot k is particle k.
+  const bool reordered = reorder && n > 0;
+  if (reordered) p.permute(order_.cview());
+
+  // 4. Cell offsets: first sorted slot whose cell is >= c (binary search, a gather).
+  cell_offsets_.resize(static_cast<std::size_t>(ncells) + 1);
+  {
+    exec::View<Index> off = cell_offsets_.view();
+    exec::View<const std::uint32_t> keys = keys_.cview();
+    const std::size_t nn = n;
+    exec::parallel_for(
+        b, "neighbor_cell_offsets", static_cast<std::size_t>(ncells) + 1,
+        MPS_LAMBDA(std::size_t c) {
+          std::size_t a = 0, e = nn;
+          while (a < e) {
+            const std::size_t m = a + (e - a) / 2;
+            if (static_cast<std::size_t>(keys[m]) < c)
+              a = m + 1;
+            else
+              e = m;
+          }
+          off[c] = static_cast<Index>(a);
+        });
+  }
+
+  // 5. CSR lists: count -> scan -> fill.
+  Query<D> q;
+  q.grid = grid;
+  q.pos = p.pos.cview();
+  q.cell_off = cell_offsets_.cview();
+  q.order = order_.cview();
+  q.reordered = reordered ? 1 : 0;
+  q.r2 = radius * radius;
+
+  counts_.resize(n);
+  offsets_.resize(n + 1);
+  {
+    exec::View<Index> counts = counts_.view();
+    exec::parallel_for(
+        b, "neighbor_count", n, MPS_LAMBDA(std::size_t i) {
+          CountFn f;
+          q.for_each(i, f);
+          counts[i] = f.n;
+        });
+  }
+  if (n == 0) {
+    offsets_.fill_zero();
+    total_ = 0;
+  } else {
+    total_ = exec::exclusive_scan_counts(b, "neighbor_scan", counts_.cview(), offsets_.view());
+  }
+  index_.resize(static_cast<std::size_t>(total_));
+  {
+    exec::View<Index> index = index_.view();
+    exec::View<const Offset> offsets = offsets_.cview();
+    exec::parallel_for(
+        b, "neighbor_fill", n, MPS_LAMBDA(std::size_t i) {
+          FillFn f;
+          f.out = index.data() + offsets[i];
+          f.cap = static_cast<Index>(offsets[i + 1] - offsets[i]);
+          q.for_each(i, f);
+        });
+  }
+}
+
+template CellGrid<2> make_cell_grid<2>(const Vec<2>&, const Vec<2>&, Real, std::size_t);
+template CellGrid<3> make_cell_grid<3>(const Vec<3>&, const Vec<3>&, Real, std::size_t);
+template class NeighborSearch<2>;
+template class NeighborSearch<3>;
+
+}  // namespace mps

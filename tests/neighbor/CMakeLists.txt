@@ -1,0 +1,1 @@
+mps_add_gtest(NAME mps_neighbor_tests SOURCES test_neighbor_search.cpp LIBS mps_neighbor)
