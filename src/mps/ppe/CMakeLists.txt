@@ -1,2 +1,4 @@
-set(sources pcg.cpp pressure_system.cpp) add_library(mps_ppe STATIC ${sources})
-    mps_kernel_sources(${sources}) target_link_libraries(mps_ppe PUBLIC mps_kernels mps_neighbor)
+set(sources pcg.cpp pressure_system.cpp)
+add_library(mps_ppe STATIC ${sources})
+mps_kernel_sources(${sources})
+target_link_libraries(mps_ppe PUBLIC mps_kernels mps_neighbor)
