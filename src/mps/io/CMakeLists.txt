@@ -1,1 +1,15 @@
-# filled in by the io module
+# Host-only I/O: case files, VTU/PVD frames, CSV stats, JSON summaries.
+# Compiled by g++ only: toml++, spdlog and fmt do not build under nvcc.
+add_library(mps_io STATIC
+  atomic_file.cpp
+  case_schema.cpp
+  case_reader.cpp
+  case_writer.cpp
+  case_doc.cpp
+  toml_values.cpp
+  vtu_writer.cpp
+  pvd_collection.cpp
+  stats_csv.cpp
+  summary_json.cpp)
+target_link_libraries(mps_io PUBLIC mps_core tomlplusplus::tomlplusplus spdlog::spdlog fmt::fmt
+                      nlohmann_json::nlohmann_json)

@@ -24,7 +24,7 @@ struct Case {
   Real end_time = 1.0;
   Real output_interval = 0.01;
   Real start_time = 0.0;
-  int max_steps = -1;       ///< stop after this many steps (< 0: no limit)
+  int max_steps = -1;  ///< stop after this many steps (< 0: no limit)
   SolverParams solver;
   Geometry geometry;
   OutputParams output;

@@ -1,0 +1,301 @@
+#include "mps/io/case_schema.hpp"
+
+#include <fmt/format.h>
+
+#include "mps/io/toml_values.hpp"
+
+namespace mps::io {
+namespace {
+
+using P = Param<Case>;
+
+std::vector<P> simulation_params() {
+  return {
+      integer<Case>("simulation.dimension", MPS_FIELD(solver.dimension), "",
+                    "spatial dimension; array-valued keys then have this many entries")
+          .req()
+          .allowed({"2", "3"}),
+      real<Case>("simulation.particle_spacing", MPS_FIELD(solver.particle_spacing), "m",
+                 "initial particle spacing l0; radii are multiples of it")
+          .req()
+          .gt(0),
+      text<Case>("simulation.name", MPS_FIELD(name), "name of the run in logs and summary.json")
+          .default_text("the case file's stem"),
+      real<Case>("simulation.start_time", MPS_FIELD(start_time), "s", "simulated start time").ge(0),
+      real<Case>("simulation.end_time", MPS_FIELD(end_time), "s",
+                 "simulated end time; must exceed start_time")
+          .gt(0),
+      real<Case>("simulation.output_interval", MPS_FIELD(output_interval), "s",
+                 "simulated time between VTU frames")
+          .gt(0),
+      integer<Case>("simulation.max_steps", MPS_FIELD(max_steps), "",
+                    "stop after this many steps; -1: no limit")
+          .ge(-1),
+      real<Case>("simulation.dt_max", MPS_FIELD(solver.dt_max), "s", "largest time step").gt(0),
+      real<Case>("simulation.dt_min", MPS_FIELD(solver.dt_min), "s",
+                 "a time step below this is a collapse and stops the run")
+          .gt(0),
+      real<Case>("simulation.courant", MPS_FIELD(solver.courant), "",
+                 "Courant number: dt <= c l0 / max speed")
+          .gt(0)
+          .le(1),
+      real<Case>("simulation.viscous_number", MPS_FIELD(solver.viscous_number), "",
+                 "viscous limit: dt <= c l0^2 / nu")
+          .gt(0),
+      real<Case>("simulation.capillary_number", MPS_FIELD(solver.capillary_number), "",
+                 "capillary limit: dt <= c sqrt(rho l0^3 / (2 pi sigma))")
+          .gt(0),
+      point<Case>("simulation.domain_min", MPS_FIELD(solver.domain_min), "m",
+                  "lower corner of the domain; particles outside it leave the run"),
+      point<Case>("simulation.domain_max", MPS_FIELD(solver.domain_max), "m",
+                  "upper corner of the domain"),
+      choice<Case, OutOfDomain>("simulation.out_of_domain", MPS_FIELD(solver.out_of_domain),
+                                {{"remove", OutOfDomain::remove}, {"error", OutOfDomain::error}},
+                                "what a particle leaving the domain does: removed, or the run "
+                                "stops"),
+  };
+}
+
+std::vector<P> fluid_and_physics_params() {
+  return {
+      real<Case>("fluid.density", MPS_FIELD(solver.density), "kg/m^3", "density rho").gt(0),
+      real<Case>("fluid.kinematic_viscosity", MPS_FIELD(solver.kinematic_viscosity), "m^2/s",
+                 "kinematic viscosity nu")
+          .ge(0),
+      real<Case>("fluid.surface_tension", MPS_FIELD(solver.surface_tension), "N/m",
+                 "surface tension coefficient sigma (used by scheme.surface_tension)")
+          .ge(0),
+      point<Case>("physics.gravity", MPS_FIELD(solver.gravity), "m/s^2",
+                  "gravitational acceleration")
+          .by_dimension([](int dim) {
+            return dim == 3 ? Value(std::vector<double>{0.0, 0.0, -9.81})
+                            : Value(std::vector<double>{0.0, -9.81});
+          }),
+  };
+}
+
+std::vector<P> scheme_params() {
+  return {
+      choice<Case, SourceTerm>(
+          "scheme.source_term", MPS_FIELD(solver.source_term),
+          {{"standard", SourceTerm::standard},
+           {"kondo_koshizuka2011", SourceTerm::kondo_koshizuka2011}},
+          "PPE source term: PND deviation (Koshizuka & Oka 1996) or Kondo & Koshizuka 2011"),
+      choice<Case, Gradient>(
+          "scheme.gradient", MPS_FIELD(solver.gradient),
+          {{"standard", Gradient::standard}, {"iribe_nakaza2011", Gradient::iribe_nakaza2011}},
+          "pressure gradient: minimum-pressure standard or Iribe & Nakaza "
+          "2011 corrected"),
+      choice<Case, SurfaceTensionModel>(
+          "scheme.surface_tension", MPS_FIELD(solver.surface_tension_model),
+          {{"none", SurfaceTensionModel::none}, {"kondo2007", SurfaceTensionModel::kondo2007}},
+          "surface-tension model"),
+      choice<Case, SurfaceDetection>(
+          "scheme.surface_detection", MPS_FIELD(solver.surface_detection),
+          {{"pnd", SurfaceDetection::pnd},
+           {"pnd_distribution", SurfaceDetection::pnd_distribution}},
+          "free-surface test: PND only, or PND and neighbour distribution"),
+      real<Case>("scheme.relaxation", MPS_FIELD(solver.relaxation), "",
+                 "relaxation coefficient gamma_r of the standard source term")
+          .ge(0)
+          .le(1),
+      real<Case>("scheme.compressibility", MPS_FIELD(solver.compressibility), "1/Pa",
+                 "artificial compressibility alpha_c added to the PPE diagonal")
+          .ge(0),
+      real<Case>("scheme.kk_beta", MPS_FIELD(solver.kk_beta), "",
+                 "beta of the kondo_koshizuka2011 source term (alias: beta)")
+          .ge(0)
+          .alias("beta"),
+      real<Case>("scheme.kk_gamma", MPS_FIELD(solver.kk_gamma), "",
+                 "gamma of the kondo_koshizuka2011 source term (alias: gamma)")
+          .ge(0)
+          .alias("gamma"),
+      real<Case>("scheme.re_pnd", MPS_FIELD(solver.re_pnd), "l0",
+                 "radius of the particle number density")
+          .gt(1),
+      real<Case>("scheme.re_gradient", MPS_FIELD(solver.re_gradient), "l0",
+                 "radius of the pressure gradient")
+          .gt(1),
+      real<Case>("scheme.re_laplacian", MPS_FIELD(solver.re_laplacian), "l0",
+                 "radius of the Laplacian (viscosity and PPE)")
+          .gt(1)
+          .by_dimension([](int dim) { return Value(dim == 3 ? 2.1 : 3.1); }),
+      real<Case>("scheme.re_surface_tension", MPS_FIELD(solver.re_surface_tension), "l0",
+                 "radius of the surface-tension potential")
+          .gt(1),
+      real<Case>("scheme.surface_threshold", MPS_FIELD(solver.surface_threshold), "",
+                 "beta of the free-surface test n* < beta n0")
+          .gt(0)
+          .lt(1)
+          .by_dimension([](int dim) { return Value(dim == 3 ? 0.98 : 0.97); }),
+      real<Case>("scheme.distribution_threshold", MPS_FIELD(solver.distribution_threshold), "",
+                 "threshold of the neighbour-distribution test (pnd_distribution)")
+          .gt(0),
+      real<Case>("scheme.collision_distance", MPS_FIELD(solver.collision_distance), "l0",
+                 "particles closer than this collide")
+          .ge(0)
+          .lt(1),
+      real<Case>("scheme.collision_restitution", MPS_FIELD(solver.collision_restitution), "",
+                 "coefficient of restitution of collisions")
+          .ge(0)
+          .le(1),
+      real<Case>("scheme.contact_angle", MPS_FIELD(solver.contact_angle_deg), "degree",
+                 "static contact angle of the kondo2007 fluid-wall potential")
+          .ge(0)
+          .le(180),
+      real<Case>("scheme.gradient_det_min", MPS_FIELD(solver.gradient_det_min), "",
+                 "iribe_nakaza2011 falls back to the standard gradient below this "
+                 "determinant")
+          .ge(0),
+  };
+}
+
+std::vector<P> ppe_params() {
+  return {
+      choice<Case, PpeSolver>("ppe.solver", MPS_FIELD(solver.ppe_solver), {{"cg", PpeSolver::cg}},
+                              "linear solver of the PPE"),
+      choice<Case, Preconditioner>(
+          "ppe.preconditioner", MPS_FIELD(solver.preconditioner),
+          {{"none", Preconditioner::none}, {"jacobi", Preconditioner::jacobi}},
+          "preconditioner of the PPE solver"),
+      real<Case>("ppe.tolerance", MPS_FIELD(solver.ppe_tolerance), "",
+                 "relative residual ||r|| / ||b|| at which the solve stops")
+          .gt(0)
+          .lt(1),
+      integer<Case>("ppe.max_iterations", MPS_FIELD(solver.ppe_max_iterations), "",
+                    "iteration limit of one solve")
+          .ge(1),
+      integer<Case>("ppe.max_failures", MPS_FIELD(solver.ppe_max_failures), "",
+                    "consecutive unconverged solves before the run stops")
+          .ge(1),
+  };
+}
+
+std::vector<P> output_params() {
+  return {
+      text<Case>("output.directory", MPS_FIELD(output.directory),
+                 "output directory (mps run --out overrides it)"),
+      text_list<Case>("output.fields", MPS_FIELD(output.fields),
+                      {"velocity", "pressure", "pnd", "kind", "free_surface", "id"},
+                      "point arrays written to each VTU frame"),
+      choice<Case, VtuEncoding>("output.format", MPS_FIELD(output.encoding),
+                                {{"binary", VtuEncoding::binary}, {"ascii", VtuEncoding::ascii}},
+                                "VTU encoding: appended raw binary or ascii"),
+      real<Case>("output.checkpoint_interval", MPS_FIELD(output.checkpoint_interval), "s",
+                 "simulated time between checkpoints; 0: none")
+          .ge(0),
+      integer<Case>("output.progress_interval", MPS_FIELD(output.progress_interval_s), "s",
+                    "wall-clock seconds between progress lines")
+          .ge(0),
+  };
+}
+
+/// "must be > min = [..] in every component" when min < max fails somewhere.
+std::optional<Issue> check_min_max(const Point3& lo, const Point3& hi, int dim,
+                                   const std::string& min_key, const std::string& max_key) {
+  for (int d = 0; d < dim; ++d)
+    if (!(lo[d] < hi[d]))
+      return Issue{max_key, fmt::format("must exceed {} = {} in every component", min_key,
+                                        format_value(Value(to_doubles(lo, dim))))};
+  return std::nullopt;
+}
+
+std::vector<Group> geometry_groups() {
+  std::vector<Group> g;
+  g.push_back(make_group<FluidBox>(
+      "geometry.fluid_box", "a box of fluid, filled on the lattice (k + 1/2) l0",
+      MPS_FIELD(geometry.fluid_boxes),
+      {point<FluidBox>("min", MPS_FIELD(min), "m", "lower corner").req(),
+       point<FluidBox>("max", MPS_FIELD(max), "m", "upper corner").req(),
+       point<FluidBox>("velocity", MPS_FIELD(velocity), "m/s", "initial velocity")},
+      [](const FluidBox& b, int dim) { return check_min_max(b.min, b.max, dim, "min", "max"); }));
+  g.push_back(make_group<FluidSphere>(
+      "geometry.fluid_sphere", "a sphere (3D) or circle (2D) of fluid",
+      MPS_FIELD(geometry.fluid_spheres),
+      {point<FluidSphere>("center", MPS_FIELD(center), "m", "centre").req(),
+       real<FluidSphere>("radius", MPS_FIELD(radius), "m", "radius").req().gt(0),
+       point<FluidSphere>("velocity", MPS_FIELD(velocity), "m/s", "initial velocity")},
+      nullptr));
+  g.push_back(make_group<Container>(
+      "geometry.container", "a container whose inner faces are min and max",
+      MPS_FIELD(geometry.containers),
+      {point<Container>("min", MPS_FIELD(min), "m", "lower inner corner").req(),
+       point<Container>("max", MPS_FIELD(max), "m", "upper inner corner").req(),
+       integer<Container>("wall_layers", MPS_FIELD(wall_layers), "", "layers of wall particles")
+           .ge(1),
+       integer<Container>("dummy_layers", MPS_FIELD(dummy_layers), "",
+                          "layers of dummy particles outside the wall; -1: enough for the "
+                          "largest radius")
+           .ge(-1),
+       boolean<Container>("open_top", MPS_FIELD(open_top),
+                          "no wall at the top (max side of the "
+                          "last axis)")},
+      [](const Container& c, int dim) { return check_min_max(c.min, c.max, dim, "min", "max"); }));
+  g.push_back(make_group<WallBox>(
+      "geometry.wall_box", "a solid block of wall particles wrapped in dummy layers",
+      MPS_FIELD(geometry.wall_boxes),
+      {point<WallBox>("min", MPS_FIELD(min), "m", "lower corner").req(),
+       point<WallBox>("max", MPS_FIELD(max), "m", "upper corner").req(),
+       boolean<WallBox>("dummy", MPS_FIELD(dummy), "every particle a dummy (a plain PND filler)")},
+      [](const WallBox& b, int dim) { return check_min_max(b.min, b.max, dim, "min", "max"); }));
+  return g;
+}
+
+std::vector<Check<Case>> case_checks() {
+  return {
+      [](const Case& c, int) -> std::optional<Issue> {
+        if (c.end_time > c.start_time) return std::nullopt;
+        return Issue{"simulation.end_time", fmt::format("must exceed simulation.start_time = {}",
+                                                        format_value(Value(double(c.start_time))))};
+      },
+      [](const Case& c, int) -> std::optional<Issue> {
+        if (c.solver.dt_min <= c.solver.dt_max) return std::nullopt;
+        return Issue{"simulation.dt_min",
+                     fmt::format("must not exceed simulation.dt_max = {}",
+                                 format_value(Value(double(c.solver.dt_max))))};
+      },
+      [](const Case& c, int dim) {
+        return check_min_max(c.solver.domain_min, c.solver.domain_max, dim, "simulation.domain_min",
+                             "simulation.domain_max");
+      },
+  };
+}
+
+CaseSchema build() {
+  CaseSchema s;
+  for (auto* part :
+       {simulation_params, fluid_and_physics_params, scheme_params, ppe_params, output_params})
+    for (auto& p : part()) s.params.push_back(std::move(p));
+  s.groups = geometry_groups();
+  s.checks = case_checks();
+  return s;
+}
+
+}  // namespace
+
+std::string alias_key(const std::string& key, const std::string& alias) {
+  const auto dot = key.rfind('.');
+  return dot == std::string::npos ? alias : key.substr(0, dot + 1) + alias;
+}
+
+const Param<Case>* CaseSchema::find(const std::string& key) const {
+  for (const auto& p : params) {
+    if (p.key == key) return &p;
+    for (const auto& a : p.aliases)
+      if (alias_key(p.key, a) == key) return &p;
+  }
+  return nullptr;
+}
+
+const Group* CaseSchema::find_group(const std::string& key) const {
+  for (const auto& g : groups)
+    if (g.key == key) return &g;
+  return nullptr;
+}
+
+const CaseSchema& case_schema() {
+  static const CaseSchema schema = build();
+  return schema;
+}
+
+}  // namespace mps::io
