@@ -187,6 +187,9 @@ TEST(NeighborSearch, LatticeExactRadius2D) {
     expect_matches_brute_force<2>(lattice_points<2>(12, Real(0.25), o), Real(0.5), reorder);
     expect_matches_brute_force<2>(lattice_points<2>(12, Real(0.25), o), Real(0.75), reorder);
     expect_matches_brute_force<2>(lattice_points<2>(12, Real(1), o), Real(1), reorder);
+    // Far from the origin: coordinates carry fewer fraction bits.
+    const Vec<2> far{{Real(1e5), Real(-3e4)}};
+    expect_matches_brute_force<2>(lattice_points<2>(12, Real(0.25), far), Real(0.5), reorder);
   }
 }
 

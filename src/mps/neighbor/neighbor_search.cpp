@@ -145,9 +145,14 @@ CellGrid<D> make_cell_grid(const Vec<D>& lo, const Vec<D>& hi, Real radius, std:
   }
   // Margin against round-off in the cell coordinates: two points closer than
   // the radius must never be two cells apart.
-  double max_dim = 1;
-  for (int d = 0; d < D; ++d) max_dim = std::max(max_dim, dims[d]);
-  h *= 1.0 + std::max(1e-9, 16.0 * eps * (max_dim + 1));
+  // The second term covers coordinates far from the origin (their ulp).
+  double max_dim = 1, max_abs = 0;
+  for (int d = 0; d < D; ++d) {
+    max_dim = std::max(max_dim, dims[d]);
+    max_abs = std::max(
+        {max_abs, std::abs(static_cast<double>(lo[d])), std::abs(static_cast<double>(hi[d]))});
+  }
+  h *= 1.0 + std::max(1e-9, 16.0 * eps * (max_dim + 1)) + 16.0 * eps * max_abs / h;
   compute_dims(h);
   g.h = static_cast<Real>(h);
   g.inv_h = static_cast<Real>(1.0 / h);
