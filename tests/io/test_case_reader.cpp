@@ -43,8 +43,8 @@ TEST(CaseReader, DimensionDependentDefaults) {
   const Case c3 = f.read("[simulation]\ndimension = 3\nparticle_spacing = 0.01\n");
   EXPECT_DOUBLE_EQ(c3.solver.re_laplacian, 2.1);
   EXPECT_DOUBLE_EQ(c3.solver.surface_threshold, 0.98);
-  EXPECT_DOUBLE_EQ(c3.solver.gravity[1], 0.0);
-  EXPECT_DOUBLE_EQ(c3.solver.gravity[2], -9.81);
+  EXPECT_DOUBLE_EQ(c3.solver.gravity[1], -9.81);  // y is vertical in 3D too
+  EXPECT_DOUBLE_EQ(c3.solver.gravity[2], 0.0);
   // Given values win over dimension defaults.
   const Case g = f.read(
       "[simulation]\ndimension = 3\nparticle_spacing = 0.01\n[scheme]\nre_laplacian = 3.5\n");

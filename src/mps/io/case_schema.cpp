@@ -66,9 +66,9 @@ std::vector<P> fluid_and_physics_params() {
                  "surface tension coefficient sigma (used by scheme.surface_tension)")
           .ge(0),
       point<Case>("physics.gravity", MPS_FIELD(solver.gravity), "m/s^2",
-                  "gravitational acceleration")
+                  "gravitational acceleration; y is the vertical axis in 2D and 3D")
           .by_dimension([](int dim) {
-            return dim == 3 ? Value(std::vector<double>{0.0, 0.0, -9.81})
+            return dim == 3 ? Value(std::vector<double>{0.0, -9.81, 0.0})
                             : Value(std::vector<double>{0.0, -9.81});
           }),
   };

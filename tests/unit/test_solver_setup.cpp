@@ -1,0 +1,53 @@
+// The solver's first steps on simple configurations.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mps/kernels/lattice.hpp"
+#include "mps/setup/particle_builder.hpp"
+#include "mps/time/solver.hpp"
+
+namespace mps {
+namespace {
+
+SolverParams tank_params() {
+  SolverParams s;
+  s.dimension = 2;
+  s.particle_spacing = 0.01;
+  s.kinematic_viscosity = 1e-6;
+  return s;
+}
+
+Geometry tank_2d() {
+  Geometry g;
+  FluidBox f;
+  f.min = {0, 0, 0};
+  f.max = {0.2, 0.2, 0};
+  g.fluid_boxes.push_back(f);
+  Container c;
+  c.min = {0, 0, 0};
+  c.max = {0.2, 0.3, 0};
+  g.containers.push_back(c);
+  return g;
+}
+
+TEST(SolverSetup, InteriorPndEqualsLatticeN0) {
+  const SolverParams s = tank_params();
+  ParticleSet<2> p = build_particles<2>(tank_2d(), s);
+  Solver<2> solver(s, p, 0.0, 0);
+  solver.initialize(true);
+  const double n0 = kernels::lattice_constants(2, s.re_pnd).n0;
+  int interior = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto x = p.pos.data()[i];
+    if (p.kind.data()[i] == kind_code(Kind::fluid) && x[1] < 0.15) {
+      EXPECT_NEAR(p.pnd.data()[i], n0, 1e-9) << "particle " << i << " at " << x[0] << "," << x[1];
+      EXPECT_EQ(p.surface.data()[i], 0);
+      ++interior;
+    }
+  }
+  EXPECT_GT(interior, 200);
+}
+
+}  // namespace
+}  // namespace mps
