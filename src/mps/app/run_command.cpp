@@ -29,9 +29,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::vector<std::string> kExtraColumns{"ppe_converged",    "surface_particles",
+const std::vector<std::string> kExtraColumns{"ppe_converged",      "surface_particles",
                                              "gradient_fallbacks", "collisions",
-                                             "removed_particles", "mean_pnd_error"};
+                                             "removed_particles",  "mean_pnd_error"};
 
 std::shared_ptr<spdlog::logger> make_logger(const std::string& dir) {
   auto console = std::make_shared<spdlog::sinks::stdout_color_sink_mt>();
@@ -93,8 +93,8 @@ std::shared_ptr<spdlog::logger> open_output(const Case& c, const RunOptions& o,
   std::error_code ec;
   fs::create_directories(c.output.directory, ec);
   if (ec)
-    throw CaseError("output.directory = \"" + c.output.directory + "\": cannot create it: " +
-                    ec.message());
+    throw CaseError("output.directory = \"" + c.output.directory +
+                    "\": cannot create it: " + ec.message());
   auto log = make_logger(c.output.directory);
   log->info("mps {} | case {} | backend {} | {} host thread(s)", MPS_VERSION, o.case_file,
             exec::to_string(backend), exec::host_threads());
@@ -157,12 +157,9 @@ int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend) {
       try {
         const StepReport r = solver.step();
         totals.add(r);
-        const double extras[] = {r.ppe_converged ? 1.0 : 0.0,
-                                 double(r.surface_particles),
-                                 double(r.gradient_fallbacks),
-                                 double(r.collisions),
-                                 double(r.removed_particles),
-                                 double(r.mean_pnd_error)};
+        const double extras[] = {r.ppe_converged ? 1.0 : 0.0,  double(r.surface_particles),
+                                 double(r.gradient_fallbacks), double(r.collisions),
+                                 double(r.removed_particles),  double(r.mean_pnd_error)};
         stats.write(to_stats(r), extras);
         if (!r.ppe_converged)
           log.warn("step {}: the pressure solve did not converge ({} iterations, residual {:.3e})",

@@ -18,8 +18,8 @@ std::string host_description() {
   return "unknown CPU";
 }
 
-void write_run_summary(const Case& c, const std::array<std::size_t, 3>& kinds,
-                       const RunTotals& t, exec::Backend backend, const std::string& path) {
+void write_run_summary(const Case& c, const std::array<std::size_t, 3>& kinds, const RunTotals& t,
+                       exec::Backend backend, const std::string& path) {
   RunSummary s;
   s.case_name = c.name;
   s.status = t.status;

@@ -29,7 +29,7 @@ struct RunTotals {
 /// A one-line description of the CPU (model name from /proc/cpuinfo).
 std::string host_description();
 
-void write_run_summary(const Case& c, const std::array<std::size_t, 3>& kinds,
-                       const RunTotals& t, exec::Backend backend, const std::string& path);
+void write_run_summary(const Case& c, const std::array<std::size_t, 3>& kinds, const RunTotals& t,
+                       exec::Backend backend, const std::string& path);
 
 }  // namespace mps::app

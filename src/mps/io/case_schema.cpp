@@ -228,8 +228,7 @@ std::vector<Group> geometry_groups() {
                           "largest radius")
            .ge(-1),
        boolean<Container>("open_top", MPS_FIELD(open_top),
-                          "no wall at the top (max side of the "
-                          "last axis)")},
+                          "no wall at the top (the max-y side; y is vertical)")},
       [](const Container& c, int dim) { return check_min_max(c.min, c.max, dim, "min", "max"); }));
   g.push_back(make_group<WallBox>(
       "geometry.wall_box", "a solid block of wall particles wrapped in dummy layers",
