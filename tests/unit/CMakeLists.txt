@@ -1,3 +1,5 @@
 mps_add_gtest(NAME mps_kernel_tests SOURCES test_kernels.cpp LIBS mps_kernels)
 mps_add_gtest(NAME mps_exec_tests SOURCES test_exec.cpp LIBS mps_exec)
 mps_add_gtest(NAME mps_solver_tests SOURCES test_solver_setup.cpp LIBS mps_time mps_setup)
+find_package(Eigen3 REQUIRED NO_MODULE)
+mps_add_gtest(NAME mps_ppe_tests SOURCES test_ppe.cpp LIBS mps_ppe mps_operators mps_setup Eigen3::Eigen)

@@ -119,17 +119,39 @@ Solver<D>::Solver(const SolverParams& params, ParticleSet<D>& particles, double 
       vec_scratch_(particles.backend()),
       real_scratch_(particles.backend()),
       flag_scratch_(particles.backend()),
+      search_pos_(particles.backend()),
       time_(start_time),
       step_(start_step) {}
 
 template <int D>
 void Solver<D>::initialize(bool fresh_history) {
   neighbors_.update(particles_, constants_.re_max, true);
+  exec::deep_copy(search_pos_, particles_.pos);
   ParticleView<D> p = particles_.view();
   ops::compute_pnd(backend_, p, neighbors_.list(), constants_.re_pnd, p.pnd);
   if (fresh_history) detail::start_pnd_history(backend_, p);
   ops::detect_free_surface(backend_, p, neighbors_.list(), params_, constants_);
   max_speed_ = detail::max_fluid_speed(backend_, p);
+}
+
+template <int D>
+void Solver<D>::restore(const SolverState& s, const exec::Buffer<Vec<D>>& search_positions) {
+  time_ = s.time;
+  step_ = s.step;
+  if (search_positions.size() != particles_.size() || particles_.size() == 0) {
+    initialize(false);
+  } else {
+    // The list of the checkpointed step was built at r*, in this particle
+    // order; rebuild it there without permuting, then put r^{k+1} back.
+    exec::Buffer<Vec<D>> current(backend_);
+    exec::deep_copy(current, particles_.pos);
+    exec::deep_copy(particles_.pos, search_positions);
+    neighbors_.update(particles_, constants_.re_max, false);
+    exec::deep_copy(search_pos_, particles_.pos);
+    exec::deep_copy(particles_.pos, current);
+  }
+  max_speed_ = s.max_speed;
+  consecutive_ppe_failures_ = s.consecutive_ppe_failures;
 }
 
 template <int D>
@@ -169,6 +191,7 @@ StepReport Solver<D>::step() {
   rep.removed_particles = remove_escaped();
 
   neighbors_.update(particles_, constants_.re_max, true);
+  exec::deep_copy(search_pos_, particles_.pos);  // for checkpoints (restore())
   const NeighborList nl = neighbors_.list();
   const std::size_t n = particles_.size();
   vec_scratch_.resize(n);

@@ -9,11 +9,20 @@
 #include "mps/neighbor/neighbor_search.hpp"
 #include "mps/ppe/pcg.hpp"
 #include "mps/ppe/pressure_system.hpp"
-#include "mps/time/params.hpp"
-#include "mps/time/scheme_constants.hpp"
+#include "mps/core/params.hpp"
+#include "mps/core/scheme_constants.hpp"
 #include "mps/time/step_report.hpp"
 
 namespace mps {
+
+/// The scalars of a Solver that the next step depends on besides the
+/// particles (what a checkpoint must keep for a bit-identical restart).
+struct SolverState {
+  double time = 0;
+  long step = 0;
+  Real max_speed = 0;                ///< fluid max speed after the last step (next_dt)
+  int consecutive_ppe_failures = 0;  ///< unconverged solves in a row
+};
 
 template <int D>
 class Solver {
@@ -36,6 +45,23 @@ class Solver {
   const SolverParams& params() const { return params_; }
   ParticleSet<D>& particles() { return particles_; }
 
+  /// Checkpointing: the scalars the next step depends on.
+  SolverState state() const {
+    return SolverState{time_, step_, max_speed_, consecutive_ppe_failures_};
+  }
+  /// Positions at which the current neighbour list was built (the predicted
+  /// positions r* of the last step; the initial positions after initialize()).
+  /// Together with the particles and state() they determine the next step.
+  const exec::Buffer<Vec<D>>& search_positions() const { return search_pos_; }
+
+  /// Restart instead of initialize(): the particles already hold a
+  /// checkpoint (pnd, surface, PND history and pressure included). Rebuilds
+  /// the neighbour list at search_positions (same size and order as the
+  /// particles, any backend) without reordering, so that the next step is
+  /// bit-identical to the one the checkpointed run would have taken. With an
+  /// empty search_positions it falls back to initialize(false).
+  void restore(const SolverState& s, const exec::Buffer<Vec<D>>& search_positions);
+
  private:
   void check_state();
   std::size_t remove_escaped();
@@ -50,6 +76,7 @@ class Solver {
   exec::Buffer<Vec<D>> vec_scratch_;
   exec::Buffer<Real> real_scratch_;
   exec::Buffer<std::uint8_t> flag_scratch_;
+  exec::Buffer<Vec<D>> search_pos_;
   double time_ = 0;
   long step_ = 0;
   int consecutive_ppe_failures_ = 0;

@@ -1,4 +1,4 @@
-#include "mps/time/scheme_constants.hpp"
+#include "mps/core/scheme_constants.hpp"
 
 #include <cmath>
 

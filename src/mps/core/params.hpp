@@ -1,0 +1,97 @@
+#pragma once
+// Everything the time step needs to know about the physics and the scheme.
+// Filled from the case file by io/case_reader; plain data, no parsing here.
+#include <array>
+
+#include "mps/exec/config.hpp"
+
+namespace mps {
+
+/// PPE source terms, named after their papers.
+enum class SourceTerm {
+  standard,            ///< Koshizuka & Oka 1996, with relaxation and compressibility
+  kondo_koshizuka2011  ///< Kondo & Koshizuka, IJNMF 65 (2011) 638, eq. (4) of the paper
+};
+
+/// Pressure-gradient models.
+enum class Gradient {
+  standard,         ///< Koshizuka, Nobe & Oka 1998, minimum-pressure shift (eq. 5)
+  iribe_nakaza2011  ///< Iribe & Nakaza, JSCE B2 67 (2011) 36, corrected gradient (eq. 6)
+};
+
+enum class SurfaceTensionModel {
+  none,
+  kondo2007  ///< Kondo, Koshizuka, Suzuki & Takimoto, FEDSM2007, inter-particle potential
+};
+
+enum class SurfaceDetection {
+  pnd,              ///< n* < beta n0
+  pnd_distribution  ///< and the neighbour-distribution check (Khayyer et al. 2009)
+};
+
+enum class PpeSolver { cg };
+
+enum class Preconditioner { none, jacobi };
+
+enum class OutOfDomain { remove, error };
+
+struct SolverParams {
+  int dimension = 2;
+  Real particle_spacing = 0.01;  ///< l0 (m)
+
+  // fluid
+  Real density = 1000.0;              ///< rho (kg/m^3)
+  Real kinematic_viscosity = 1.0e-6;  ///< nu (m^2/s)
+  Real surface_tension = 0.0728;      ///< sigma (N/m); used by kondo2007 only
+  std::array<Real, 3> gravity{0.0, -9.81, 0.0};
+
+  // scheme
+  SourceTerm source_term = SourceTerm::kondo_koshizuka2011;
+  Gradient gradient = Gradient::iribe_nakaza2011;
+  SurfaceTensionModel surface_tension_model = SurfaceTensionModel::none;
+  Real relaxation = 0.2;           ///< gamma_r of the standard source term
+  Real compressibility = 0.45e-9;  ///< alpha_c (1/Pa), added to the PPE diagonal
+  Real kk_beta = 0.95;             ///< beta of kondo_koshizuka2011
+  Real kk_gamma = 0.05;            ///< gamma of kondo_koshizuka2011
+  Real re_pnd = 2.1;               ///< radii as multiples of l0
+  Real re_gradient = 2.1;
+  Real re_laplacian = 3.1;
+  Real re_surface_tension = 3.2;
+  Real surface_threshold = 0.97;  ///< beta of the free-surface test n* < beta n0
+  SurfaceDetection surface_detection = SurfaceDetection::pnd;
+  Real distribution_threshold = 0.2;  ///< |sum r_ij w|/(n0 l0)-type threshold, see kernels
+  Real collision_distance = 0.5;      ///< multiple of l0
+  Real collision_restitution = 0.2;
+  Real contact_angle_deg = 90.0;  ///< fluid-wall potential of kondo2007
+  Real gradient_det_min = 0.2;    ///< iribe_nakaza2011 falls back below this det
+
+  // pressure solve
+  PpeSolver ppe_solver = PpeSolver::cg;
+  Preconditioner preconditioner = Preconditioner::jacobi;
+  Real ppe_tolerance = 1.0e-8;  ///< relative residual ||r|| / ||b||
+  int ppe_max_iterations = 2000;
+  int ppe_max_failures = 5;  ///< consecutive unconverged solves before the run stops
+
+  // time step
+  Real courant = 0.2;
+  Real dt_max = 1.0e-3;
+  Real dt_min = 1.0e-9;         ///< a dt below this is a collapse: the run stops
+  Real viscous_number = 0.2;    ///< dt <= c l0^2 / nu
+  Real capillary_number = 0.5;  ///< dt <= c sqrt(rho l0^3 / (2 pi sigma))
+
+  // domain: particles leaving it are removed or stop the run
+  std::array<Real, 3> domain_min{-1e30, -1e30, -1e30};
+  std::array<Real, 3> domain_max{1e30, 1e30, 1e30};
+  OutOfDomain out_of_domain = OutOfDomain::remove;
+
+  /// Largest interaction radius in use, as a multiple of l0.
+  Real max_radius() const {
+    Real r = re_pnd > re_gradient ? re_pnd : re_gradient;
+    r = r > re_laplacian ? r : re_laplacian;
+    if (surface_tension_model != SurfaceTensionModel::none)
+      r = r > re_surface_tension ? r : re_surface_tension;
+    return r;
+  }
+};
+
+}  // namespace mps

@@ -1,0 +1,22 @@
+#pragma once
+// Constants of the discretisation, computed once from the parameters:
+// absolute radii, lattice n0 and lambda for each radius, and C of kondo2007.
+#include "mps/core/params.hpp"
+
+namespace mps {
+
+struct SchemeConstants {
+  int dim = 2;
+  Real l0 = 0;
+  Real re_pnd = 0, re_gradient = 0, re_laplacian = 0, re_surface_tension = 0, re_max = 0;
+  Real n0_pnd = 0, n0_gradient = 0, n0_laplacian = 0;
+  Real lambda_laplacian = 0;       ///< m^2
+  Real laplacian_coefficient = 0;  ///< 2d / (lambda n0) at re_laplacian
+  Real particle_mass = 0;          ///< rho l0^d (per unit depth in 2D)
+  Real st_coefficient = 0;         ///< C of kondo2007 (0 without surface tension)
+  Real st_wall_coefficient = 0;    ///< C_fw
+};
+
+SchemeConstants make_scheme_constants(const SolverParams& p);
+
+}  // namespace mps
