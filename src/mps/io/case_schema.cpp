@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "mps/io/toml_values.hpp"
 
 namespace mps::io {
@@ -214,8 +217,26 @@ std::vector<Group> geometry_groups() {
       MPS_FIELD(geometry.fluid_spheres),
       {point<FluidSphere>("center", MPS_FIELD(center), "m", "centre").req(),
        real<FluidSphere>("radius", MPS_FIELD(radius), "m", "radius").req().gt(0),
-       point<FluidSphere>("velocity", MPS_FIELD(velocity), "m/s", "initial velocity")},
-      nullptr));
+       point<FluidSphere>("velocity", MPS_FIELD(velocity), "m/s", "initial velocity"),
+       point<FluidSphere>("semi_axes", MPS_FIELD(semi_axes), "m",
+                          "semi-axes along x, y (, z) of an ellipse (2D) or ellipsoid (3D) on "
+                          "the same lattice; all 0: the circle/sphere. When given, every entry "
+                          "must be > 0 and radius must equal the largest")},
+      [](const FluidSphere& sp, int dim) -> std::optional<Issue> {
+        bool any = false, all = true;
+        Real amax = 0;
+        for (int d = 0; d < dim; ++d) {
+          any = any || sp.semi_axes[d] != 0;
+          all = all && sp.semi_axes[d] > 0;
+          amax = std::max(amax, sp.semi_axes[d]);
+        }
+        if (!any) return std::nullopt;
+        if (!all) return Issue{"semi_axes", "must all be > 0 (or all 0 for a sphere)"};
+        if (std::abs(amax - sp.radius) > Real(1e-9) * sp.radius)
+          return Issue{"radius", fmt::format("must equal the largest of semi_axes ({})",
+                                             static_cast<double>(amax))};
+        return std::nullopt;
+      }));
   g.push_back(make_group<Container>(
       "geometry.container", "a container whose inner faces are min and max",
       MPS_FIELD(geometry.containers),

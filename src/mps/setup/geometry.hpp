@@ -17,10 +17,14 @@ struct FluidBox {
 };
 
 /// A sphere (3D) or circle (2D) of fluid, on a lattice centred on center.
+/// With semi_axes (every entry > 0) it is the ellipsoid (ellipse)
+/// sum_d (x_d / a_d)^2 < 1 instead, on the same lattice; radius must then be
+/// the largest semi-axis. All zero (the default): the sphere of radius.
 struct FluidSphere {
   Point3 center{};
   Real radius = 0;
   Point3 velocity{};
+  Point3 semi_axes{};
 };
 
 /// An open-top (or closed) container whose inner faces are min and max.

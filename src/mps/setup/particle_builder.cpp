@@ -115,9 +115,22 @@ ContainerBoxes container_boxes(const Container& c, const SolverParams& s, double
 }
 
 /// Sphere of lattice points center + k l0 with |k| < q = radius / l0 - kTol.
+/// An ellipsoid (semi_axes given) is |k_d / q_d|^2 summed < 1 with
+/// q_d = a_d / l0 - kTol; m then bounds every axis.
 struct SphereLattice {
   double q2 = 0;
   I64 m = 0;  ///< |k_d| <= m
+  bool ellipsoid = false;
+  double qa[3] = {0, 0, 0};  ///< q_d of the ellipsoid
+  I64 ma[3] = {0, 0, 0};     ///< |k_d| <= ma[d] (ellipsoid)
+
+  /// Largest |k_x| in the row (y, z), or -1 if the row is empty.
+  I64 row_half_width(I64 y, I64 z) const {
+    if (!ellipsoid) return half_width(q2 - static_cast<double>(y * y + z * z));
+    double f = 1.0 - (y / qa[1]) * (y / qa[1]);
+    if (qa[2] > 0) f -= (z / qa[2]) * (z / qa[2]);
+    return half_width(qa[0] * qa[0] * f);
+  }
 
   /// Largest a with a^2 < t (t > 0), or -1.
   static I64 half_width(double t) {
@@ -139,6 +152,28 @@ SphereLattice sphere_lattice(const FluidSphere& sp, double l0, const std::string
   SphereLattice sl;
   sl.q2 = q > 0 ? q * q : 0;
   sl.m = q > 0 ? static_cast<I64>(std::ceil(q)) : 0;
+  bool any = false, all = true;
+  for (int d = 0; d < D; ++d) {
+    const double a = static_cast<double>(sp.semi_axes[static_cast<std::size_t>(d)]);
+    any = any || a != 0;
+    all = all && a > 0 && std::isfinite(a) && a / l0 <= kMaxLatticeIndex;
+  }
+  if (!any) return sl;
+  if (!all) throw GeometryError(what + ": semi_axes must all be positive and finite (or all 0)");
+  double amax = 0;
+  for (int d = 0; d < D; ++d) {
+    const double a = static_cast<double>(sp.semi_axes[static_cast<std::size_t>(d)]);
+    amax = std::max(amax, a);
+    const double qd = a / l0 - kTol;
+    sl.qa[d] = qd > 0 ? qd : 0;
+    sl.ma[d] = qd > 0 ? static_cast<I64>(std::ceil(qd)) : 0;
+  }
+  if (std::abs(amax - r) > 1e-9 * r)
+    throw GeometryError(what + ": radius must equal the largest of semi_axes");
+  for (int d = 0; d < D; ++d)
+    if (!(sl.qa[d] > 0))
+      throw GeometryError(what + " contains no particle: a semi-axis is too small");
+  sl.ellipsoid = true;
   return sl;
 }
 
@@ -147,16 +182,20 @@ SphereLattice sphere_lattice(const FluidSphere& sp, double l0, const std::string
 /// that bound the exact count costs O(limit^((D-1)/D)) rows.
 template <int D>
 double sphere_count(const SphereLattice& sl, double limit) {
-  // The cube |k_d| <= floor(q / sqrt(D)) - 1 lies inside the sphere.
-  const double inner_half = std::floor(std::sqrt(sl.q2 / D)) - 1.0;
-  const double inner_side = inner_half >= 0 ? 2.0 * inner_half + 1.0 : 0.0;
-  const double inner = D == 2 ? inner_side * inner_side : inner_side * inner_side * inner_side;
+  // The box |k_d| <= floor(q_d / sqrt(D)) - 1 lies inside the sphere (ellipsoid).
+  double inner = 1;
+  for (int d = 0; d < D; ++d) {
+    const double q = sl.ellipsoid ? sl.qa[d] : std::sqrt(sl.q2);
+    const double inner_half = std::floor(q / std::sqrt(double(D))) - 1.0;
+    inner *= inner_half >= 0 ? 2.0 * inner_half + 1.0 : 0.0;
+  }
   if (inner > limit) return inner;
   double c = 0;
-  const I64 z0 = D == 3 ? -sl.m : 0, z1 = D == 3 ? sl.m : 0;
-  for (I64 z = z0; z <= z1; ++z)
-    for (I64 y = -sl.m; y <= sl.m; ++y) {
-      const I64 a = SphereLattice::half_width(sl.q2 - static_cast<double>(y * y + z * z));
+  const I64 my = sl.ellipsoid ? sl.ma[1] : sl.m;
+  const I64 mz = D == 3 ? (sl.ellipsoid ? sl.ma[2] : sl.m) : 0;
+  for (I64 z = -mz; z <= mz; ++z)
+    for (I64 y = -my; y <= my; ++y) {
+      const I64 a = sl.row_half_width(y, z);
       if (a >= 0) c += static_cast<double>(2 * a + 1);
     }
   return c;
@@ -399,10 +438,11 @@ ParticleSet<D> build_particles(const Geometry& g, const SolverParams& s) {
     const SphereLattice& sl = plan.spheres[b];
     const FluidSphere& sp = g.fluid_spheres[b];
     const Vec<D> v = to_vec<D>(sp.velocity);
-    const I64 z0 = D == 3 ? -sl.m : 0, z1 = D == 3 ? sl.m : 0;
-    for (I64 z = z0; z <= z1; ++z)
-      for (I64 y = -sl.m; y <= sl.m; ++y) {
-        const I64 a = SphereLattice::half_width(sl.q2 - static_cast<double>(y * y + z * z));
+    const I64 my = sl.ellipsoid ? sl.ma[1] : sl.m;
+    const I64 mz = D == 3 ? (sl.ellipsoid ? sl.ma[2] : sl.m) : 0;
+    for (I64 z = -mz; z <= mz; ++z)
+      for (I64 y = -my; y <= my; ++y) {
+        const I64 a = sl.row_half_width(y, z);
         for (I64 x = -a; x <= a; ++x) {
           const I64 k[3] = {x, y, z};
           Vec<D> r;

@@ -15,7 +15,8 @@ namespace mps {
 ///   x = (k + 1/2) l0 on every axis (points with min < x < max, up to
 ///   1e-9 l0), l0 = s.particle_spacing;
 /// - fluid spheres (circles in 2D) use the lattice center + k l0, points with
-///   |x - center| < radius;
+///   |x - center| < radius, or sum_d ((x_d - center_d) / a_d)^2 < 1 with
+///   semi_axes a (ellipse/ellipsoid; radius must be the largest a_d);
 /// - a container gets wall_layers wall layers just outside its inner box on
 ///   the sides (+-x, and +-z in 3D), the bottom (-y) and the top unless
 ///   open_top, then dummy layers outside those; corners are filled; open-top

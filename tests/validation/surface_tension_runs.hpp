@@ -1,0 +1,166 @@
+#pragma once
+// Drop runs for the kondo2007 validation (tests/validation): a drop in free
+// space, stepped with Solver<D> directly (no file I/O), and the quantities
+// measured from it. Host backend only.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "mps/setup/particle_builder.hpp"
+#include "mps/time/solver.hpp"
+
+namespace mps::validation {
+
+/// Water-like drop parameters; R and l0 in metres.
+struct DropSetup {
+  int dim = 2;
+  Real l0 = 1e-3;
+  Real radius = 12e-3;        ///< of the fluid_sphere
+  Point3 semi_axes{0, 0, 0};  ///< ellipse/ellipsoid instead (0: a sphere)
+  Real density = 1000;
+  Real sigma = 0.0728;
+  Real nu = 2e-4;
+  SourceTerm source = SourceTerm::kondo_koshizuka2011;
+  Real end_time = 0.5;
+  Real average_from = 0.25;  ///< time-average pressures over [average_from, end_time]
+  bool verbose = false;
+  /// Applied to the solver parameters last (exploration hook; empty in tests).
+  void (*tweak)(SolverParams&) = nullptr;
+};
+
+inline SolverParams drop_solver_params(const DropSetup& d) {
+  SolverParams s;
+  s.dimension = d.dim;
+  s.particle_spacing = d.l0;
+  s.density = d.density;
+  s.kinematic_viscosity = d.nu;
+  s.surface_tension = d.sigma;
+  s.surface_tension_model = SurfaceTensionModel::kondo2007;
+  s.gravity = {0, 0, 0};
+  s.source_term = d.source;
+  if (d.dim == 3) {
+    s.re_laplacian = 2.1;
+    s.surface_threshold = 0.98;
+  }
+  if (d.tweak) d.tweak(s);
+  return s;
+}
+
+inline Geometry drop_geometry(const DropSetup& d) {
+  Geometry g;
+  FluidSphere sp;
+  sp.radius = d.radius;
+  sp.semi_axes = d.semi_axes;
+  g.fluid_spheres.push_back(sp);
+  return g;
+}
+
+/// Radius of the circle/sphere with the drop's volume, N l0^d.
+inline double volume_radius(int dim, std::size_t n, double l0) {
+  return dim == 2 ? l0 * std::sqrt(n / M_PI) : l0 * std::cbrt(3.0 * n / (4.0 * M_PI));
+}
+
+/// One sample per step of a drop run.
+struct DropSample {
+  double t = 0;
+  double p_inner = 0;            ///< mean p of fluid particles with |x - c| < R/2
+  double p_interior = 0;         ///< mean p of particles not on the free surface
+  double extent[3] = {0, 0, 0};  ///< max - min of fluid positions per axis
+  double rms[3] = {0, 0, 0};     ///< sqrt(<(x_d - c_d)^2>) over fluid particles
+  double kinetic = 0;
+  double r_max = 0, r_min = 0;  ///< of free-surface particles about the centroid
+};
+
+struct DropResult {
+  std::size_t particles = 0;
+  double radius_eff = 0;    ///< volume_radius
+  double dp_theory = 0;     ///< (d - 1) sigma / radius_eff
+  double p_inner_mean = 0;  ///< time-average of p_inner over the window
+  double p_inner_std = 0;   ///< standard deviation of p_inner over the window
+  double p_interior_mean = 0;
+  std::vector<DropSample> samples;
+};
+
+template <int D>
+DropSample sample_drop(ParticleSet<D>& ps, double radius, double t, double kinetic) {
+  DropSample s;
+  s.t = t;
+  s.kinetic = kinetic;
+  const std::size_t n = ps.size();
+  const Vec<D>* x = ps.pos.data();
+  const Real* p = ps.pressure.data();
+  const std::uint8_t* surf = ps.surface.data();
+  double c[3] = {0, 0, 0}, lo[3], hi[3];
+  for (int d = 0; d < D; ++d) {
+    lo[d] = 1e300;
+    hi[d] = -1e300;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    for (int d = 0; d < D; ++d) {
+      c[d] += x[i][d] / double(n);
+      lo[d] = std::min(lo[d], double(x[i][d]));
+      hi[d] = std::max(hi[d], double(x[i][d]));
+    }
+  for (int d = 0; d < D; ++d) s.extent[d] = hi[d] - lo[d];
+  double sin = 0, nin = 0, sint = 0, nint = 0;
+  s.r_min = 1e300;
+  for (std::size_t i = 0; i < n; ++i) {
+    double r2 = 0;
+    for (int d = 0; d < D; ++d) r2 += (x[i][d] - c[d]) * (x[i][d] - c[d]);
+    const double r = std::sqrt(r2);
+    if (r < 0.5 * radius) {
+      sin += p[i];
+      nin += 1;
+    }
+    for (int d = 0; d < D; ++d) s.rms[d] += (x[i][d] - c[d]) * (x[i][d] - c[d]) / double(n);
+    if (surf[i] == 0) {
+      sint += p[i];
+      nint += 1;
+    } else {
+      s.r_max = std::max(s.r_max, r);
+      s.r_min = std::min(s.r_min, r);
+    }
+  }
+  for (int d = 0; d < D; ++d) s.rms[d] = std::sqrt(s.rms[d]);
+  s.p_inner = nin > 0 ? sin / nin : 0;
+  s.p_interior = nint > 0 ? sint / nint : 0;
+  return s;
+}
+
+template <int D>
+DropResult run_drop(const DropSetup& d) {
+  const SolverParams s = drop_solver_params(d);
+  ParticleSet<D> ps = build_particles<D>(drop_geometry(d), s);
+  Solver<D> solver(s, ps, 0.0, 0);
+  solver.initialize(true);
+  DropResult res;
+  res.particles = ps.size();
+  res.radius_eff = volume_radius(D, ps.size(), d.l0);
+  res.dp_theory = (D - 1) * d.sigma / res.radius_eff;
+  double sum = 0, sum2 = 0, sumi = 0, cnt = 0;
+  res.samples.push_back(sample_drop(ps, res.radius_eff, 0.0, 0.0));
+  while (solver.time() < d.end_time) {
+    const StepReport r = solver.step();
+    const DropSample smp = sample_drop(ps, res.radius_eff, r.time, r.kinetic_energy);
+    res.samples.push_back(smp);
+    if (r.time >= d.average_from) {
+      sum += smp.p_inner * r.dt;
+      sum2 += smp.p_inner * smp.p_inner * r.dt;
+      sumi += smp.p_interior * r.dt;
+      cnt += r.dt;
+    }
+    if (d.verbose && r.step % 50 == 0)
+      std::printf("t %.4f p_in %.3f (%.3f theory) p_int %.3f ke %.3g ext %.4f %.4f surf %zu\n",
+                  r.time, smp.p_inner, smp.p_inner / res.dp_theory, smp.p_interior,
+                  r.kinetic_energy, smp.extent[0], smp.extent[1], r.surface_particles);
+  }
+  if (cnt > 0) {
+    res.p_inner_mean = sum / cnt;
+    res.p_inner_std = std::sqrt(std::max(0.0, sum2 / cnt - res.p_inner_mean * res.p_inner_mean));
+    res.p_interior_mean = sumi / cnt;
+  }
+  return res;
+}
+
+}  // namespace mps::validation
