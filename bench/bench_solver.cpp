@@ -1,0 +1,481 @@
+// mps_bench: cost of the MPS step on the dam-break cases (issue 3 item 7).
+//
+// For each configuration (case file x resolution) it builds the particles,
+// advances the flow a little (warm-up), then measures --steps steps:
+//   - PPE iterations per step and ns per particle per CG iteration,
+//   - the time of each kernel label per step (exec::Timers),
+//   - particle-steps per second,
+// and, on the matrix assembled at the end, the achieved bandwidth of
+// ppe::spmv against a STREAM-like copy measured in the same process on the
+// same backend. See docs/performance.md for the byte model.
+//
+// Host C++ only (g++ in every configuration): everything that runs on the
+// device is a library call with Backend::cuda.
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "mps/exec/bandwidth.hpp"
+#include "mps/exec/buffer.hpp"
+#include "mps/exec/space.hpp"
+#include "mps/exec/timers.hpp"
+#include "mps/io/case_reader.hpp"
+#include "mps/neighbor/neighbor_search.hpp"
+#include "mps/ppe/pcg.hpp"
+#include "mps/ppe/pressure_system.hpp"
+#include "mps/setup/particle_builder.hpp"
+#include "mps/time/solver.hpp"
+
+#ifndef MPS_SOURCE_DIR
+#define MPS_SOURCE_DIR "."
+#endif
+
+namespace {
+
+using namespace mps;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kColumnWidth = 0.05715;  // a of the dam-break cases (m)
+
+struct Options {
+  exec::Backend backend = exec::Backend::host;
+  int threads = 0;
+  int steps = 20;
+  double warmup_time = 0.05;  // simulated seconds before measuring
+  int warmup_steps = -1;      // >= 0: a fixed number of warm-up steps instead
+  int spmv_repeats = 50;
+  int copy_repeats = 10;
+  double copy_mib = 0;  // 0: clamp(4 x LLC, 256 MiB, 1 GiB) per array
+  bool large = false;
+  std::string filter;
+  std::string json_file;
+  std::string cases_dir = std::string(MPS_SOURCE_DIR) + "/cases";
+};
+
+struct Config {
+  std::string name;  // e.g. dam_break_3d_a16
+  std::string file;  // case file name in cases_dir
+  int dimension;
+  int a_over_l0;
+};
+
+std::vector<Config> configurations(bool large) {
+  std::vector<Config> c{{"dam_break_2d_a20", "dam_break_2d.toml", 2, 20},
+                        {"dam_break_2d_a40", "dam_break_2d.toml", 2, 40},
+                        {"dam_break_3d_a10", "dam_break_3d.toml", 3, 10},
+                        {"dam_break_3d_a16", "dam_break_3d.toml", 3, 16}};
+  if (large) {
+    c.push_back({"dam_break_2d_a80", "dam_break_2d.toml", 2, 80});
+    c.push_back({"dam_break_2d_a160", "dam_break_2d.toml", 2, 160});
+    c.push_back({"dam_break_3d_a24", "dam_break_3d.toml", 3, 24});
+    c.push_back({"dam_break_3d_a32", "dam_break_3d.toml", 3, 32});
+  }
+  return c;
+}
+
+std::string device_description(exec::Backend b) {
+  if (b == exec::Backend::cuda) return exec::cuda_device_description();
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(colon + 2);
+    }
+  return "unknown CPU";
+}
+
+[[noreturn]] void usage(const char* why) {
+  if (why != nullptr) std::fprintf(stderr, "mps_bench: %s\n", why);
+  std::fprintf(stderr,
+               "usage: mps_bench [--backend host|cuda] [--threads N] [--steps M]\n"
+               "                 [--case-filter TEXT] [--json FILE] [--large]\n"
+               "                 [--warmup-time T | --warmup-steps K] [--spmv-repeats R]\n"
+               "                 [--copy-mib MIB] [--copy-repeats R] [--cases DIR]\n");
+  std::exit(2);
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  auto value = [&](int& i) -> std::string {
+    if (i + 1 >= argc) usage((std::string(argv[i]) + " needs a value").c_str());
+    return argv[++i];
+  };
+  auto number = [&](int& i) -> double {
+    const std::string flag = argv[i];
+    const std::string v = value(i);
+    char* end = nullptr;
+    const double x = std::strtod(v.c_str(), &end);
+    if (end == v.c_str() || *end != '\0') usage((flag + " = '" + v + "' is not a number").c_str());
+    return x;
+  };
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--backend") {
+      const std::string v = value(i);
+      if (!exec::parse_backend(v, o.backend)) usage(("unknown backend '" + v + "'").c_str());
+    } else if (a == "--threads") {
+      o.threads = static_cast<int>(number(i));
+    } else if (a == "--steps") {
+      o.steps = std::max(1, static_cast<int>(number(i)));
+    } else if (a == "--warmup-time") {
+      o.warmup_time = number(i);
+    } else if (a == "--warmup-steps") {
+      o.warmup_steps = static_cast<int>(number(i));
+    } else if (a == "--spmv-repeats") {
+      o.spmv_repeats = std::max(1, static_cast<int>(number(i)));
+    } else if (a == "--copy-repeats") {
+      o.copy_repeats = std::max(1, static_cast<int>(number(i)));
+    } else if (a == "--copy-mib") {
+      o.copy_mib = number(i);
+    } else if (a == "--case-filter") {
+      o.filter = value(i);
+    } else if (a == "--json") {
+      o.json_file = value(i);
+    } else if (a == "--cases") {
+      o.cases_dir = value(i);
+    } else if (a == "--large") {
+      o.large = true;
+    } else if (a == "--help" || a == "-h") {
+      usage(nullptr);
+    } else {
+      usage(("unknown argument '" + a + "'").c_str());
+    }
+  }
+  return o;
+}
+
+/// Bytes one y = A x moves, per row, in the "compulsory" model: every matrix
+/// array read once (row_ptr 8 B/row, col 4 B and val sizeof(Real) per
+/// nonzero), x read once and y written once (sizeof(Real) per row each).
+/// The gather model (upper bound) reads x once per nonzero instead.
+struct SpmvBytes {
+  double compulsory_per_row = 0;
+  double gather_per_row = 0;
+};
+
+SpmvBytes spmv_bytes(double nonzeros_per_row) {
+  const double r = sizeof(Real), row_ptr = sizeof(Offset), col = sizeof(Index);
+  SpmvBytes b;
+  b.compulsory_per_row = row_ptr + nonzeros_per_row * (col + r) + r + r;
+  b.gather_per_row = row_ptr + nonzeros_per_row * (col + r + r) + r;
+  return b;
+}
+
+struct Result {
+  Config config;
+  bool ok = false;
+  std::string error;
+  std::array<std::size_t, 3> kinds{};
+  double particle_spacing = 0;
+  double re_laplacian = 0;
+  double particles = 0;  // mean over the measured steps
+  int steps = 0;
+  int warmup_steps = 0;
+  double measure_start_time = 0, measure_end_time = 0;
+  double mean_dt = 0;
+  double ppe_iterations_per_step = 0;
+  int ppe_unconverged_steps = 0;
+  double ns_per_particle_per_cg_iteration = 0;
+  double pcg_seconds_per_step = 0;
+  double seconds_per_step = 0;
+  double particle_steps_per_second = 0;
+  double untimed_seconds_per_step = 0;
+  std::vector<exec::TimerEntry> kernels;  // summed over the measured steps
+  // SpMV on the last assembled matrix
+  std::size_t rows = 0;
+  long long nonzeros = 0;
+  double nonzeros_per_row = 0;
+  double spmv_seconds = 0, spmv_best_seconds = 0;
+  double spmv_bytes_per_row = 0, spmv_gather_bytes_per_row = 0;
+  double spmv_bandwidth_gbs = 0, spmv_best_bandwidth_gbs = 0, spmv_gather_bandwidth_gbs = 0;
+};
+
+template <int D>
+void run_case(const Options& o, const Case& c, Result& res) {
+  const exec::Backend b = o.backend;
+  ParticleSet<D> particles(b);
+  {
+    const ParticleSet<D> initial = build_particles<D>(c.geometry, c.solver);
+    res.kinds = count_by_kind(initial);
+    particles.copy_from(initial);
+  }
+  Solver<D> solver(c.solver, particles, c.start_time, 0);
+  solver.initialize(true);
+
+  // Warm-up: let the column start to collapse so that the measured steps
+  // see a moving free surface and a developed pressure field.
+  const double warm_until = c.start_time + o.warmup_time;
+  while (o.warmup_steps >= 0 ? res.warmup_steps < o.warmup_steps : solver.time() < warm_until) {
+    solver.step();
+    ++res.warmup_steps;
+  }
+
+  exec::synchronize(b);
+  exec::Timers::global().reset();
+  res.measure_start_time = solver.time();
+  double particle_steps = 0, iterations = 0, iteration_rows = 0, dt_sum = 0;
+  const auto t0 = Clock::now();
+  for (int s = 0; s < o.steps; ++s) {
+    const StepReport r = solver.step();
+    particle_steps += static_cast<double>(r.particles);
+    iterations += r.ppe_iterations;
+    iteration_rows += static_cast<double>(r.ppe_iterations) * static_cast<double>(r.particles);
+    dt_sum += r.dt;
+    if (!r.ppe_converged) ++res.ppe_unconverged_steps;
+  }
+  exec::synchronize(b);
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  res.kernels = exec::Timers::global().entries();
+  res.measure_end_time = solver.time();
+  res.steps = o.steps;
+  res.particles = particle_steps / o.steps;
+  res.mean_dt = dt_sum / o.steps;
+  res.ppe_iterations_per_step = iterations / o.steps;
+  double pcg = 0, timed = 0;
+  for (const exec::TimerEntry& e : res.kernels) {
+    timed += e.seconds;
+    if (e.label.rfind("pcg_", 0) == 0) pcg += e.seconds;
+  }
+  res.pcg_seconds_per_step = pcg / o.steps;
+  res.ns_per_particle_per_cg_iteration = iteration_rows > 0 ? pcg / iteration_rows * 1e9 : 0;
+  res.seconds_per_step = wall / o.steps;
+  res.untimed_seconds_per_step = std::max(0.0, wall - timed) / o.steps;
+  res.particle_steps_per_second = wall > 0 ? particle_steps / wall : 0;
+
+  // The SpMV alone, on the PPE matrix of the current state (the positions,
+  // PND and surface flags the last step left; the same sparsity the solver saw).
+  NeighborSearch<D> search(b);
+  search.update(particles, solver.constants().re_max, false);
+  ppe::PressureSystem<D> system(b);
+  system.assemble(particles.view(), search.list(), c.solver, solver.constants(), solver.next_dt());
+  const ppe::CsrView a = system.matrix().view();
+  res.rows = a.rows;
+  res.nonzeros = static_cast<long long>(system.matrix().nonzeros());
+  res.nonzeros_per_row = a.rows > 0 ? double(res.nonzeros) / double(a.rows) : 0;
+  exec::Buffer<Real> y(b, a.rows);
+  const exec::View<const Real> x = particles.pressure.cview();
+  for (int k = 0; k < 3; ++k) ppe::spmv(b, a, x, y.view());  // caches, clocks, first touch
+  exec::synchronize(b);
+  exec::Timers::global().reset();
+  double best = 0;
+  for (int k = 0; k < o.spmv_repeats; ++k) {
+    const auto s0 = Clock::now();
+    ppe::spmv(b, a, x, y.view());
+    exec::synchronize(b);
+    const double s = std::chrono::duration<double>(Clock::now() - s0).count();
+    best = k == 0 ? s : std::min(best, s);
+  }
+  for (const exec::TimerEntry& e : exec::Timers::global().entries())
+    if (e.label == "ppe_spmv" && e.calls > 0) res.spmv_seconds = e.seconds / double(e.calls);
+  exec::Timers::global().reset();
+  res.spmv_best_seconds = best;
+  const SpmvBytes bytes = spmv_bytes(res.nonzeros_per_row);
+  res.spmv_bytes_per_row = bytes.compulsory_per_row;
+  res.spmv_gather_bytes_per_row = bytes.gather_per_row;
+  const double rows = static_cast<double>(a.rows);
+  if (res.spmv_seconds > 0) {
+    res.spmv_bandwidth_gbs = bytes.compulsory_per_row * rows / res.spmv_seconds * 1e-9;
+    res.spmv_gather_bandwidth_gbs = bytes.gather_per_row * rows / res.spmv_seconds * 1e-9;
+  }
+  if (best > 0) res.spmv_best_bandwidth_gbs = bytes.compulsory_per_row * rows / best * 1e-9;
+  res.ok = true;
+}
+
+std::string spacing_text(double l0) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", l0);
+  return buf;
+}
+
+nlohmann::json to_json(const Result& r, const Options& o, const exec::CopyBandwidth& copy,
+                       const std::string& device) {
+  nlohmann::json j;
+  j["case"] = r.config.name;
+  j["case_file"] = r.config.file;
+  j["dimension"] = r.config.dimension;
+  j["a_over_l0"] = r.config.a_over_l0;
+  j["particle_spacing"] = r.particle_spacing;
+  j["backend"] = exec::to_string(o.backend);
+  j["threads"] = exec::host_threads();
+  j["device"] = device;
+  j["precision"] = sizeof(Real) == 8 ? "double" : "single";
+  j["re_laplacian"] = r.re_laplacian;  // PPE radius, multiple of l0 (sets nnz per row)
+  j["ok"] = r.ok;
+  if (!r.ok) {
+    j["error"] = r.error;
+    return j;
+  }
+  j["particles"] = r.particles;
+  j["fluid_particles"] = r.kinds[0];
+  j["wall_particles"] = r.kinds[1];
+  j["dummy_particles"] = r.kinds[2];
+  j["warmup_steps"] = r.warmup_steps;
+  j["steps"] = r.steps;
+  j["measure_start_time"] = r.measure_start_time;
+  j["measure_end_time"] = r.measure_end_time;
+  j["mean_dt"] = r.mean_dt;
+  j["ppe_iterations_per_step"] = r.ppe_iterations_per_step;
+  j["ppe_unconverged_steps"] = r.ppe_unconverged_steps;
+  j["ns_per_particle_per_cg_iteration"] = r.ns_per_particle_per_cg_iteration;
+  j["pcg_seconds_per_step"] = r.pcg_seconds_per_step;
+  j["seconds_per_step"] = r.seconds_per_step;
+  j["untimed_seconds_per_step"] = r.untimed_seconds_per_step;
+  j["particle_steps_per_second"] = r.particle_steps_per_second;
+  nlohmann::json k = nlohmann::json::object(), calls = nlohmann::json::object();
+  for (const exec::TimerEntry& e : r.kernels) {
+    k[e.label] = e.seconds / r.steps;
+    calls[e.label] = double(e.calls) / r.steps;
+  }
+  j["kernel_seconds"] = k;    // label -> seconds per step
+  j["kernel_calls"] = calls;  // label -> launches per step
+  j["ppe_rows"] = r.rows;
+  j["nonzeros"] = r.nonzeros;
+  j["nonzeros_per_row"] = r.nonzeros_per_row;
+  j["spmv_byte_model"] = "compulsory";
+  j["spmv_bytes_per_row"] = r.spmv_bytes_per_row;
+  j["spmv_gather_bytes_per_row"] = r.spmv_gather_bytes_per_row;
+  j["spmv_repeats"] = o.spmv_repeats;
+  j["spmv_seconds"] = r.spmv_seconds;
+  j["spmv_best_seconds"] = r.spmv_best_seconds;
+  j["spmv_bandwidth_gbs"] = r.spmv_bandwidth_gbs;
+  j["spmv_best_bandwidth_gbs"] = r.spmv_best_bandwidth_gbs;
+  j["spmv_gather_bandwidth_gbs"] = r.spmv_gather_bandwidth_gbs;
+  j["copy_bandwidth_gbs"] = copy.best_gbs;
+  j["copy_mean_bandwidth_gbs"] = copy.mean_gbs;
+  j["copy_bytes_per_array"] = copy.bytes_per_array;
+  // Like with like: the fastest SpMV call against the fastest copy (STREAM style).
+  j["spmv_fraction_of_copy"] = copy.best_gbs > 0 ? r.spmv_best_bandwidth_gbs / copy.best_gbs : 0.0;
+  return j;
+}
+
+void print_result(const Result& r, const exec::CopyBandwidth& copy) {
+  if (!r.ok) {
+    std::printf("%-18s  FAILED: %s\n", r.config.name.c_str(), r.error.c_str());
+    return;
+  }
+  std::printf("%-18s %9.0f %8.1f %9.2f %9.2f %9.2f %7.1f%% %7.2f %10.3f %9.3g\n",
+              r.config.name.c_str(), r.particles, r.ppe_iterations_per_step,
+              r.ns_per_particle_per_cg_iteration, r.spmv_bandwidth_gbs, r.spmv_best_bandwidth_gbs,
+              copy.best_gbs > 0 ? 100.0 * r.spmv_best_bandwidth_gbs / copy.best_gbs : 0.0,
+              r.nonzeros_per_row, 1e3 * r.seconds_per_step, r.particle_steps_per_second);
+  std::fflush(stdout);
+}
+
+void print_kernels(const Result& r) {
+  if (!r.ok) return;
+  std::printf("\n%s: %d steps (t = %.4f .. %.4f s, mean dt %.3g s), %.1f ms/step\n",
+              r.config.name.c_str(), r.steps, r.measure_start_time, r.measure_end_time, r.mean_dt,
+              1e3 * r.seconds_per_step);
+  std::printf("  %-26s %10s %7s %9s\n", "label", "ms/step", "share", "calls/st");
+  double pcg = 0;
+  for (const exec::TimerEntry& e : r.kernels) {
+    if (e.label.rfind("pcg_", 0) == 0) pcg += e.seconds;
+    const double per = e.seconds / r.steps;
+    if (per < 0.005 * r.seconds_per_step) continue;
+    std::printf("  %-26s %10.3f %6.1f%% %9.1f\n", e.label.c_str(), 1e3 * per,
+                100.0 * per / r.seconds_per_step, double(e.calls) / r.steps);
+  }
+  std::printf("  %-26s %10.3f %6.1f%%\n", "(all pcg_*)", 1e3 * pcg / r.steps,
+              100.0 * pcg / r.steps / r.seconds_per_step);
+  std::printf("  %-26s %10.3f %6.1f%%\n", "(untimed host work)", 1e3 * r.untimed_seconds_per_step,
+              100.0 * r.untimed_seconds_per_step / r.seconds_per_step);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options o = parse(argc, argv);
+  if (o.threads > 0) exec::set_host_threads(o.threads);
+  if (o.backend == exec::Backend::cuda && !exec::cuda_device_available()) {
+    std::fprintf(stderr, "mps_bench: --backend cuda: %s\n",
+                 exec::cuda_device_description().c_str());
+    return 2;
+  }
+  std::vector<Config> configs;
+  for (const Config& c : configurations(o.large))
+    if (o.filter.empty() || c.name.find(o.filter) != std::string::npos) configs.push_back(c);
+  if (configs.empty()) usage(("no configuration matches '" + o.filter + "'").c_str());
+
+  const std::string device = device_description(o.backend);
+  const std::size_t llc = exec::last_level_cache_bytes(o.backend);
+  std::size_t copy_bytes =
+      std::clamp<std::size_t>(4 * llc, std::size_t(256) << 20, std::size_t(1) << 30);
+  if (o.copy_mib > 0) copy_bytes = static_cast<std::size_t>(o.copy_mib * 1024 * 1024);
+  const exec::CopyBandwidth copy =
+      exec::measure_copy_bandwidth(o.backend, copy_bytes, o.copy_repeats);
+  exec::Timers::global().reset();
+
+  std::printf("mps_bench | backend %s | %d thread(s) | %s | %s precision\n",
+              exec::to_string(o.backend), exec::host_threads(), device.c_str(),
+              sizeof(Real) == 8 ? "double" : "single");
+  std::printf(
+      "copy bandwidth: %.2f GB/s best, %.2f GB/s mean (2 x %.0f MiB arrays, read + write; "
+      "LLC %.0f MiB)\n",
+      copy.best_gbs, copy.mean_gbs, double(copy.bytes_per_array) / (1 << 20),
+      double(llc) / (1 << 20));
+  std::printf("steps measured: %d after warm-up to t = %g s%s\n\n", o.steps, o.warmup_time,
+              o.warmup_steps >= 0 ? " (overridden by --warmup-steps)" : "");
+  std::printf("%-18s %9s %8s %9s %9s %9s %8s %7s %10s %9s\n", "case", "particles", "it/step",
+              "ns/(p*it)", "SpMV GB/s", "SpMV best", "of copy", "nnz/row", "ms/step", "p-steps/s");
+
+  std::vector<Result> results;
+  for (const Config& cfg : configs) {
+    Result r;
+    r.config = cfg;
+    r.particle_spacing = kColumnWidth / cfg.a_over_l0;
+    try {
+      const Case c = read_case(o.cases_dir + "/" + cfg.file,
+                               {"simulation.particle_spacing=" + spacing_text(r.particle_spacing)});
+      if (c.solver.dimension != cfg.dimension)
+        throw std::runtime_error(cfg.file + " is not a " + std::to_string(cfg.dimension) +
+                                 "D case");
+      r.re_laplacian = c.solver.re_laplacian;
+      if (cfg.dimension == 2)
+        run_case<2>(o, c, r);
+      else
+        run_case<3>(o, c, r);
+    } catch (const std::exception& e) {
+      r.ok = false;
+      r.error = e.what();
+    }
+    print_result(r, copy);
+    results.push_back(std::move(r));
+  }
+  for (const Result& r : results) print_kernels(r);
+
+  if (!o.json_file.empty()) {
+    nlohmann::json doc;
+    doc["benchmark"] = "mps_bench";
+    doc["backend"] = exec::to_string(o.backend);
+    doc["threads"] = exec::host_threads();
+    doc["device"] = device;
+    doc["precision"] = sizeof(Real) == 8 ? "double" : "single";
+    doc["last_level_cache_bytes"] = llc;
+    doc["copy_bandwidth_gbs"] = copy.best_gbs;
+    doc["copy_mean_bandwidth_gbs"] = copy.mean_gbs;
+    doc["copy_bytes_per_array"] = copy.bytes_per_array;
+    doc["copy_repeats"] = copy.repeats;
+    doc["warmup_time"] = o.warmup_time;
+    doc["runs"] = nlohmann::json::array();
+    for (const Result& r : results) doc["runs"].push_back(to_json(r, o, copy, device));
+    std::ofstream out(o.json_file);
+    out << doc.dump(2) << "\n";
+    if (!out) {
+      std::fprintf(stderr, "mps_bench: cannot write %s\n", o.json_file.c_str());
+      return 1;
+    }
+    std::printf("\nwrote %s\n", o.json_file.c_str());
+  }
+  bool all_ok = true;
+  for (const Result& r : results) all_ok = all_ok && r.ok;
+  return all_ok ? 0 : 1;
+}
