@@ -18,11 +18,11 @@ function(mps_add_gtest)
   foreach(nt ${T_THREADS})
     add_test(NAME ${T_NAME}.t${nt} COMMAND ${T_NAME})
     set_tests_properties(${T_NAME}.t${nt} PROPERTIES
-      ENVIRONMENT "OMP_NUM_THREADS=${nt}" LABELS "${T_LABELS}" TIMEOUT 900)
+      ENVIRONMENT "OMP_NUM_THREADS=${nt};OMP_WAIT_POLICY=PASSIVE" LABELS "${T_LABELS}" TIMEOUT 900)
   endforeach()
 endfunction()
 
-foreach(dir unit neighbor setup io backend regression validation)
+foreach(dir unit neighbor setup io backend regression validation robustness fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -10,6 +10,12 @@
 #include "mps/exec/config.hpp"
 #include "mps/exec/space.hpp"
 
+#if defined(__CUDACC__)
+// View<const T> instantiates the (constrained-away) conversion to itself;
+// nvcc warns about that declaration although it can never be selected.
+#pragma nv_diag_suppress 554
+#endif
+
 namespace mps::exec {
 
 template <class T>

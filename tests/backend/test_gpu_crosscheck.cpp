@@ -1,0 +1,110 @@
+// CPU/GPU cross-check: the same case stepped on both backends gives the same
+// particles. Skips with a message where there is no CUDA device.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "mps/exec/space.hpp"
+#include "mps/setup/particle_builder.hpp"
+#include "mps/time/solver.hpp"
+
+namespace mps {
+namespace {
+
+struct Snapshot {
+  std::vector<double> pos, pressure;  // ordered by particle id
+};
+
+template <int D>
+Snapshot run(const Geometry& g, const SolverParams& s, exec::Backend b, int steps) {
+  ParticleSet<D> host = build_particles<D>(g, s);
+  ParticleSet<D> p(b);
+  p.copy_from(host);
+  Solver<D> solver(s, p, 0.0, 0);
+  solver.initialize(true);
+  for (int k = 0; k < steps; ++k) solver.step();
+  host.copy_from(p);
+  std::vector<std::size_t> order(host.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[host.id.data()[i]] = i;
+  Snapshot out;
+  for (std::size_t id = 0; id < order.size(); ++id) {
+    const std::size_t i = order[id];
+    for (int d = 0; d < D; ++d) out.pos.push_back(host.pos.data()[i][d]);
+    out.pressure.push_back(host.pressure.data()[i]);
+  }
+  return out;
+}
+
+template <int D>
+void compare(const Geometry& g, SolverParams s, int steps) {
+  if (!exec::cuda_device_available())
+    GTEST_SKIP() << "no CUDA device: " << exec::cuda_device_description();
+  // A tight PPE tolerance: both backends then converge to the same solution
+  // up to the conditioning times round-off, whatever their reduction order.
+  s.ppe_tolerance = 1e-12;
+  s.ppe_max_iterations = 10000;
+  const Snapshot h = run<D>(g, s, exec::Backend::host, steps);
+  const Snapshot c = run<D>(g, s, exec::Backend::cuda, steps);
+  ASSERT_EQ(h.pos.size(), c.pos.size());
+  double dx = 0, dp = 0, pmax = 0;
+  for (std::size_t i = 0; i < h.pos.size(); ++i) dx = std::fmax(dx, std::fabs(h.pos[i] - c.pos[i]));
+  for (std::size_t i = 0; i < h.pressure.size(); ++i) {
+    dp = std::fmax(dp, std::fabs(h.pressure[i] - c.pressure[i]));
+    pmax = std::fmax(pmax, std::fabs(h.pressure[i]));
+  }
+  // Differences start at round-off (1e-16 relative) and grow through the
+  // PPE's condition number (~1e4-1e6 here) over a few steps: 1e-9 l0 in
+  // position and 1e-6 of the largest pressure leave a wide margin above that
+  // and still catch any real discrepancy (a wrong kernel moves particles by
+  // O(dt u) ~ 1e-2 l0 per step).
+  EXPECT_LT(dx, 1e-9 * s.particle_spacing);
+  EXPECT_LT(dp, 1e-6 * pmax);
+}
+
+Geometry dam_break(int dim, double a) {
+  Geometry g;
+  FluidBox f;
+  f.min = {0, 0, 0};
+  f.max = {a, 2 * a, dim == 3 ? a : 0};
+  g.fluid_boxes.push_back(f);
+  Container c;
+  c.min = {0, 0, 0};
+  c.max = {5 * a, 3 * a, dim == 3 ? a : 0};
+  g.containers.push_back(c);
+  return g;
+}
+
+SolverParams params(int dim, double l0) {
+  SolverParams s;
+  s.dimension = dim;
+  s.particle_spacing = l0;
+  s.re_laplacian = dim == 2 ? 3.1 : 2.1;
+  s.surface_threshold = dim == 2 ? 0.97 : 0.98;
+  return s;
+}
+
+TEST(GpuCrossCheck, DamBreak2D) {
+  compare<2>(dam_break(2, 0.05715), params(2, 0.05715 / 20), 30);
+}
+
+TEST(GpuCrossCheck, DamBreak3D) {
+  compare<3>(dam_break(3, 0.05715), params(3, 0.05715 / 8), 10);
+}
+
+TEST(GpuCrossCheck, SurfaceTensionDrop2D) {
+  Geometry g;
+  FluidSphere drop;
+  drop.center = {0, 0, 0};
+  drop.radius = 0.01;
+  g.fluid_spheres.push_back(drop);
+  SolverParams s = params(2, 0.001);
+  s.gravity = {0, 0, 0};
+  s.surface_tension_model = SurfaceTensionModel::kondo2007;
+  s.surface_tension = 0.0728;
+  compare<2>(g, s, 30);
+}
+
+}  // namespace
+}  // namespace mps
