@@ -8,8 +8,8 @@
 #include "mps/core/particle_set.hpp"
 #include "mps/exec/buffer.hpp"
 #include "mps/neighbor/neighbor_search.hpp"
-#include "mps/time/params.hpp"
-#include "mps/time/scheme_constants.hpp"
+#include "mps/core/params.hpp"
+#include "mps/core/scheme_constants.hpp"
 
 namespace mps::ops {
 

@@ -9,8 +9,8 @@
 #include "mps/core/particle_set.hpp"
 #include "mps/neighbor/neighbor_search.hpp"
 #include "mps/ppe/csr_matrix.hpp"
-#include "mps/time/params.hpp"
-#include "mps/time/scheme_constants.hpp"
+#include "mps/core/params.hpp"
+#include "mps/core/scheme_constants.hpp"
 
 namespace mps::ppe {
 
