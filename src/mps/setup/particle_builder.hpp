@@ -6,7 +6,7 @@
 #include "mps/core/particle_set.hpp"
 #include "mps/setup/geometry.hpp"
 #include "mps/setup/geometry_error.hpp"
-#include "mps/time/params.hpp"
+#include "mps/core/params.hpp"
 
 namespace mps {
 
