@@ -1,5 +1,6 @@
 #include "mps/app/run_command.hpp"
 
+#include <fmt/format.h>
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -15,6 +16,7 @@
 #include "mps/exec/timers.hpp"
 #include "mps/io/case_error.hpp"
 #include "mps/io/case_reader.hpp"
+#include "mps/io/checkpoint.hpp"
 #include "mps/io/pvd_collection.hpp"
 #include "mps/io/stats_csv.hpp"
 #include "mps/io/vtu_writer.hpp"
@@ -33,9 +35,9 @@ const std::vector<std::string> kExtraColumns{"ppe_converged",      "surface_part
                                              "gradient_fallbacks", "collisions",
                                              "removed_particles",  "mean_pnd_error"};
 
-std::shared_ptr<spdlog::logger> make_logger(const std::string& dir) {
+std::shared_ptr<spdlog::logger> make_logger(const std::string& dir, bool append) {
   auto console = std::make_shared<spdlog::sinks::stdout_color_sink_mt>();
-  auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>(dir + "/log.txt", true);
+  auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>(dir + "/log.txt", !append);
   console->set_pattern("%v");
   file->set_pattern("[%Y-%m-%d %H:%M:%S.%e] [%l] %v");
   auto logger = std::make_shared<spdlog::logger>("mps", spdlog::sinks_init_list{console, file});
@@ -47,10 +49,10 @@ std::shared_ptr<spdlog::logger> make_logger(const std::string& dir) {
 template <int D>
 class OutputWriter {
  public:
-  OutputWriter(const Case& c, exec::Backend b)
-      : case_(c), host_(exec::Backend::host), pvd_(c.output.directory) {
-    (void)b;
-  }
+  /// A fresh run starts an empty collection; a restart passes the loaded
+  /// one and the number of frames already written.
+  OutputWriter(const Case& c, PvdCollection pvd, std::size_t frames)
+      : case_(c), host_(exec::Backend::host), pvd_(std::move(pvd)), frames_(frames) {}
 
   void frame(ParticleSet<D>& particles, double time) {
     host_.copy_from(particles);
@@ -90,25 +92,72 @@ StepStats to_stats(const StepReport& r) {
 /// the input has been checked, so a bad case never damages an earlier run.
 std::shared_ptr<spdlog::logger> open_output(const Case& c, const RunOptions& o,
                                             exec::Backend backend) {
+  const std::string what = o.out_dir.empty()
+                               ? o.case_file + ": output.directory = \"" + c.output.directory + "\""
+                               : "--out " + o.out_dir;
   std::error_code ec;
   fs::create_directories(c.output.directory, ec);
-  if (ec)
-    throw CaseError("output.directory = \"" + c.output.directory +
-                    "\": cannot create it: " + ec.message());
-  auto log = make_logger(c.output.directory);
+  if (ec) throw CaseError(what + ": cannot create it: " + ec.message());
+  std::shared_ptr<spdlog::logger> log;
+  try {
+    log = make_logger(c.output.directory, !o.restart.empty());
+  } catch (const spdlog::spdlog_ex& e) {
+    throw CaseError(what + ": cannot write log.txt there: " + e.what());
+  }
   log->info("mps {} | case {} | backend {} | {} host thread(s)", MPS_VERSION, o.case_file,
             exec::to_string(backend), exec::host_threads());
   write_resolved_case(c, c.output.directory + "/case_resolved.toml");
   return log;
 }
 
+/// Where a run starts: a fresh state built from the geometry, or a checkpoint.
+template <int D>
+struct StartState {
+  ParticleSet<D> particles{exec::Backend::host};
+  exec::Buffer<Vec<D>> search_positions{exec::Backend::host};
+  io::CheckpointInfo checkpoint;  ///< meaningful with a restart only
+};
+
+/// Loads and checks --restart FILE against the case; throws CaseError.
+template <int D>
+void load_restart(const Case& c, const RunOptions& o, StartState<D>& s) {
+  try {
+    s.checkpoint = io::read_checkpoint<D>(o.restart, s.particles, s.search_positions);
+  } catch (const io::CheckpointError& e) {
+    throw CaseError("--restart " + std::string(e.what()));
+  }
+  const io::CheckpointInfo& k = s.checkpoint;
+  if (k.particle_spacing != static_cast<double>(c.solver.particle_spacing))
+    throw CaseError(
+        fmt::format("--restart {}: written with simulation.particle_spacing = {}, but {} has {}",
+                    o.restart, k.particle_spacing, o.case_file, c.solver.particle_spacing));
+  if (!(k.time < c.end_time))
+    throw CaseError(fmt::format(
+        "--restart {}: the checkpoint is at t = {} s, not before simulation.end_time = {} s",
+        o.restart, k.time, c.end_time));
+}
+
 template <int D>
 int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend) {
-  ParticleSet<D> initial(exec::Backend::host);
+  const bool restart = !o.restart.empty();
+  // Everything that can be wrong with the input is checked before the
+  // output directory is touched.
+  StartState<D> start;
   try {
-    initial = build_particles<D>(c.geometry, c.solver);
+    if (restart)
+      load_restart<D>(c, o, start);
+    else
+      start.particles = build_particles<D>(c.geometry, c.solver);
   } catch (const GeometryError& e) {
-    spdlog::error("{}: geometry: {}", o.case_file, e.what());
+    const std::string msg = e.what();
+    if (msg.find("max_particles") != std::string::npos)
+      spdlog::error("{}: geometry: {} [simulation.max_particles = {}]", o.case_file, msg,
+                    c.geometry.max_particles);
+    else
+      spdlog::error("{}: geometry: {}", o.case_file, msg);
+    return kExitBadInput;
+  } catch (const CaseError& e) {
+    spdlog::error("{}", e.what());
     return kExitBadInput;
   }
   std::shared_ptr<spdlog::logger> logger;
@@ -120,14 +169,18 @@ int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend) {
   }
   spdlog::logger& log = *logger;
   exec::Timers::global().reset();
-  const auto kinds = count_by_kind(initial);
+  const io::CheckpointInfo& ck = start.checkpoint;
+  const auto kinds = count_by_kind(start.particles);
+  if (restart) log.info("restart from {}: step {}, t = {:.6f} s", o.restart, ck.step, ck.time);
   log.info("particles: {} fluid, {} wall, {} dummy", kinds[0], kinds[1], kinds[2]);
 
   ParticleSet<D> particles(backend);
-  particles.copy_from(initial);
+  particles.copy_from(start.particles);
   ParticleSet<D> last_good(backend);
+  exec::Buffer<Vec<D>> last_good_search(backend);
 
-  Solver<D> solver(c.solver, particles, c.start_time, 0);
+  Solver<D> solver(c.solver, particles, restart ? ck.time : double(c.start_time),
+                   restart ? long(ck.step) : 0L);
   const SchemeConstants& k = solver.constants();
   log.info("scheme: source term {}, gradient {}, surface tension {}",
            c.solver.source_term == SourceTerm::standard ? "standard" : "kondo_koshizuka2011",
@@ -139,21 +192,58 @@ int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend) {
     log.info("kondo2007: C = {:.6e}, C_fluid-wall = {:.6e} (sigma = {} N/m)", k.st_coefficient,
              k.st_wall_coefficient, c.solver.surface_tension);
 
-  solver.initialize(true);
-  OutputWriter<D> out(c, backend);
-  out.frame(particles, solver.time());
-  StatsWriter stats(c.output.directory + "/stats.csv", kExtraColumns);
+  const std::string& dir = c.output.directory;
+  if (restart) {
+    exec::Buffer<Vec<D>> search(backend);
+    exec::deep_copy(search, start.search_positions);
+    solver.restore(SolverState{ck.time, long(ck.step), Real(ck.max_speed), int(ck.ppe_failures)},
+                   search);
+    if (!ck.has_search_positions)
+      log.warn("the checkpoint has no search positions: the restart is not bit-identical");
+  } else {
+    solver.initialize(true);
+  }
+  OutputWriter<D> out(c, restart ? PvdCollection::load(dir, ck.time) : PvdCollection(dir),
+                      restart ? std::size_t(ck.frames) : 0);
+  if (!restart) out.frame(particles, solver.time());
+  StatsWriter stats = restart ? StatsWriter::reopen(dir + "/stats.csv", kExtraColumns, ck.step)
+                              : StatsWriter(dir + "/stats.csv", kExtraColumns);
 
   RunTotals totals;
   totals.start_time = solver.time();
-  Progress progress(c.start_time, c.end_time, c.output.progress_interval_s);
-  double next_output = c.start_time + c.output_interval;
+  Progress progress(solver.time(), c.end_time, c.output.progress_interval_s);
+  double next_output = restart ? ck.next_output : c.start_time + c.output_interval;
   const double eps = 1e-9 * c.output_interval;
+  const double ck_interval = c.output.checkpoint_interval;
+  const double ck_eps = 1e-9 * ck_interval;
+  double next_checkpoint =
+      restart && ck.next_checkpoint > ck.time ? ck.next_checkpoint : solver.time() + ck_interval;
+  std::uint64_t checkpoints = restart ? ck.checkpoints : 0;
+  long last_checkpoint_step = restart ? long(ck.step) : -1;
+  // Writes the particles p in the state s (and the loop's own counters).
+  auto checkpoint = [&](const ParticleSet<D>& p, const SolverState& s,
+                        const exec::Buffer<Vec<D>>& search) {
+    io::CheckpointInfo info;
+    info.time = s.time;
+    info.step = s.step;
+    info.max_speed = s.max_speed;
+    info.ppe_failures = s.consecutive_ppe_failures;
+    info.next_output = next_output;
+    info.frames = out.frames();
+    info.next_checkpoint = next_checkpoint;
+    info.checkpoints = ++checkpoints;
+    info.particle_spacing = c.solver.particle_spacing;
+    const std::string path = io::write_checkpoint<D>(dir, info, p, search);
+    last_checkpoint_step = s.step;
+    log.info("checkpoint: {} (step {}, t = {:.6f} s)", path, s.step, s.time);
+  };
+
   int exit_code = kExitOk;
   try {
     while (solver.time() < c.end_time - eps && (c.max_steps < 0 || totals.steps < c.max_steps)) {
       last_good.copy_from(particles);
-      const double good_time = solver.time();
+      exec::deep_copy(last_good_search, solver.search_positions());
+      const SolverState good = solver.state();
       try {
         const StepReport r = solver.step();
         totals.add(r);
@@ -165,20 +255,31 @@ int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend) {
           log.warn("step {}: the pressure solve did not converge ({} iterations, residual {:.3e})",
                    r.step, r.ppe_iterations, r.ppe_residual);
         if (r.removed_particles > 0)
-          log.warn("step {}: {} particle(s) left the domain and were removed", r.step,
-                   r.removed_particles);
+          log.warn(
+              "step {} (t = {:.6f} s): {} particle(s) left the domain and were removed, {} "
+              "remain",
+              r.step, r.time, r.removed_particles, r.particles);
         if (solver.time() >= next_output - eps) {
           out.frame(particles, solver.time());
           while (next_output <= solver.time() + eps) next_output += c.output_interval;
         }
+        if (ck_interval > 0 && solver.time() >= next_checkpoint - ck_eps) {
+          while (next_checkpoint <= solver.time() + ck_eps) next_checkpoint += ck_interval;
+          checkpoint(particles, solver.state(), solver.search_positions());
+        }
         if (progress.due()) log.info("{}", progress.line(r.time, r.step, r.dt, r.particles));
       } catch (const DivergenceError& e) {
-        log.error("the run diverged at step {} (t = {:.6f} s): {}", e.step(), e.time(), e.what());
+        // e.step() is the solver's count when it noticed; the step that
+        // failed is the one after the last good state.
+        log.error("the run diverged at step {} (t = {:.6f} s): {}", good.step + 1, e.time(),
+                  e.what());
         particles.copy_from(last_good);
-        out.frame(particles, good_time);
-        log.error("the last good state (t = {:.6f} s) is frame {} in {}", good_time,
-                  out.frames() - 1, c.output.directory);
+        out.frame(particles, good.time);
+        log.error("the last good state (step {}, t = {:.6f} s) is frame {} in {}", good.step,
+                  good.time, out.frames() - 1, dir);
+        checkpoint(particles, good, last_good_search);
         exit_code = kExitDiverged;
+        totals.status = "diverged";
         break;
       }
     }
@@ -189,14 +290,16 @@ int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend) {
   stats.flush();
   if (exit_code == kExitOk && out.last_frame_time() < solver.time())
     out.frame(particles, solver.time());
+  if (exit_code == kExitOk && ck_interval > 0 && last_checkpoint_step != solver.step_count())
+    checkpoint(particles, solver.state(), solver.search_positions());
   totals.end_time = solver.time();
   totals.wall_s = progress.elapsed_s();
-  write_run_summary(c, kinds, totals, backend, c.output.directory + "/summary.json");
+  write_run_summary(c, kinds, totals, backend, dir + "/summary.json");
   log.info("done: {} steps, t = {:.6f} s, wall {} ({:.3g} particle-steps/s)", totals.steps,
            solver.time(), format_duration(totals.wall_s),
            totals.wall_s > 0 ? double(totals.particle_steps) / totals.wall_s : 0.0);
   log.info("output: {}/particles.pvd (open it in ParaView), stats.csv, summary.json",
-           fs::absolute(c.output.directory).string());
+           fs::absolute(dir).string());
   return exit_code;
 }
 

@@ -10,6 +10,7 @@ add_library(mps_io STATIC
   vtu_writer.cpp
   pvd_collection.cpp
   stats_csv.cpp
-  summary_json.cpp)
+  summary_json.cpp
+  checkpoint.cpp)
 target_link_libraries(mps_io PUBLIC mps_core tomlplusplus::tomlplusplus spdlog::spdlog fmt::fmt
                       nlohmann_json::nlohmann_json)

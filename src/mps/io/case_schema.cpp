@@ -34,6 +34,11 @@ std::vector<P> simulation_params() {
       integer<Case>("simulation.max_steps", MPS_FIELD(max_steps), "",
                     "stop after this many steps; -1: no limit")
           .ge(-1),
+      integer<Case>("simulation.max_particles", MPS_FIELD(geometry.max_particles), "",
+                    "a geometry that would create more particles is refused before anything "
+                    "is allocated")
+          .ge(1)
+          .le(2000000000),
       real<Case>("simulation.dt_max", MPS_FIELD(solver.dt_max), "s", "largest time step").gt(0),
       real<Case>("simulation.dt_min", MPS_FIELD(solver.dt_min), "s",
                  "a time step below this is a collapse and stops the run")

@@ -1,0 +1,85 @@
+// Validation (label validation): the 2D dam break of cases/dam_break_2d.toml
+// at l0 = a/10 runs to T = t sqrt(2g/a) = 10 (t = 0.77 s) without losing a
+// particle and with a bounded volume error.
+//
+// The volume error is stats.csv's mean_pnd_error: mean |n* - n0| / n0 over
+// the fluid particles off the free surface. Measured at l0 = a/10 (double,
+// 2 threads, kondo_koshizuka2011 + iribe_nakaza2011): at most 0.020 over
+// the run, 0.013 on average. The bounds below (0.04 at any step, 0.025 on
+// average) are twice that: a regression of the source term or of the PND
+// history (e.g. a restart that loses pnd_k/pnd_km1, or the standard source
+// term without relaxation) drives the error past 0.05 within a few hundred
+// steps, while round-off and thread-count differences stay far below them.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_util.hpp"
+
+namespace mps {
+namespace {
+
+TEST(DamBreakValidation, RunsToT10WithoutLosingParticlesAndWithBoundedVolumeError) {
+  test::TempDir dir;
+  const std::string out = dir.file("out");
+  const double a = 0.05715, g = 9.81;
+  const double t_end = 10.0 / std::sqrt(2 * g / a);
+  ASSERT_NEAR(t_end, 0.77, 0.005);
+  const auto r =
+      test::run_mps({"run", test::source_path("cases/dam_break_2d.toml"), "--out", out, "--set",
+                     "simulation.particle_spacing=0.005715", "--set", "simulation.end_time=0.77",
+                     "--set", "simulation.output_interval=0.05"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+
+  std::istringstream csv(test::read_text(out + "/stats.csv"));
+  std::string line;
+  std::getline(csv, line);
+  std::vector<std::string> header;
+  {
+    std::istringstream h(line);
+    for (std::string c; std::getline(h, c, ',');) header.push_back(c);
+  }
+  auto column = [&](const std::string& name) {
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name) return i;
+    ADD_FAILURE() << "no column " << name << " in " << line;
+    return std::size_t(0);
+  };
+  const std::size_t c_time = column("time"), c_particles = column("particles"),
+                    c_removed = column("removed_particles"), c_err = column("mean_pnd_error");
+  double first_particles = -1, removed = 0, max_err = 0, sum_err = 0, last_time = 0;
+  long rows = 0;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> v;
+    std::istringstream row(line);
+    for (std::string x; std::getline(row, x, ',');) v.push_back(x);
+    ASSERT_EQ(v.size(), header.size()) << line;
+    const double particles = std::stod(v[c_particles]);
+    if (first_particles < 0) first_particles = particles;
+    EXPECT_EQ(particles, first_particles) << "a particle was lost at t = " << v[c_time];
+    removed += std::stod(v[c_removed]);
+    const double err = std::stod(v[c_err]);
+    ASSERT_TRUE(std::isfinite(err)) << line;
+    max_err = std::max(max_err, err);
+    sum_err += err;
+    last_time = std::stod(v[c_time]);
+    ++rows;
+  }
+  ASSERT_GT(rows, 100);
+  EXPECT_GE(last_time, 0.77 - 1e-9);
+  EXPECT_EQ(removed, 0);
+  EXPECT_NE(test::read_text(out + "/summary.json").find("\"fluid\": 200"), std::string::npos)
+      << "10 x 20 fluid particles at l0 = a/10";
+  const double mean_err = sum_err / double(rows);
+  RecordProperty("max_mean_pnd_error", std::to_string(max_err));
+  RecordProperty("run_mean_pnd_error", std::to_string(mean_err));
+  std::printf("mean_pnd_error: max %.4f, mean over %ld steps %.4f\n", max_err, rows, mean_err);
+  EXPECT_LT(max_err, 0.04);
+  EXPECT_LT(mean_err, 0.025);
+}
+
+}  // namespace
+}  // namespace mps
