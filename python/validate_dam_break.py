@@ -2,7 +2,7 @@
 """Dam-break surge front against Martin & Moyce (1952).
 
 Usage: validate_dam_break.py RUN_DIR [RUN_DIR ...] [--a 0.05715] [--tmax 3.0]
-                             [--png FILE] [--json FILE]
+                             [--png FILE] [--json FILE] [--max-abs-dz D]
 The front is the right-most fluid particle plus half a spacing (a particle
 stands for a cell of width l0), Z = x/a, T = t sqrt(2g/a). Prints the largest
 |Z_sim - Z_exp| over the experimental points with T <= tmax for each run.
@@ -46,7 +46,10 @@ def main():
     p.add_argument("--tmax", type=float, default=3.0)
     p.add_argument("--png")
     p.add_argument("--json")
+    p.add_argument("--max-abs-dz", type=float,
+                   help="exit with 1 when a run's max |dZ| exceeds this")
     args = p.parse_args()
+    ok = True
     exp = mps_post.reference_csv("martin_moyce_1952_surge_front.csv")
     report = {}
     curves = {}
@@ -58,6 +61,8 @@ def main():
                        "mean_dZ": float(dz.mean()), "dZ": dz.tolist()}
         curves[label] = hist
         print(f"{label}: max |dZ| = {np.abs(dz).max():.3f}, mean dZ = {dz.mean():+.3f} (T <= {args.tmax})")
+        if args.max_abs_dz is not None and np.abs(dz).max() > args.max_abs_dz:
+            ok = False
     if args.json:
         with open(args.json, "w") as f:
             json.dump(report, f, indent=2)
@@ -77,7 +82,7 @@ def main():
         ax.legend()
         fig.tight_layout()
         fig.savefig(args.png, dpi=120)
-    return 0
+    return 0 if ok else 1
 
 
 if __name__ == "__main__":

@@ -1,0 +1,68 @@
+#!/usr/bin/python3
+"""Hydrostatic tank: time-averaged pressure against rho g depth.
+
+Usage: validate_hydrostatic.py RUN_DIR [RUN_DIR ...] [--from T] [--min-depth 3]
+                               [--max-error E] [--png FILE] [--json FILE]
+Depth is measured from the free surface (the mean height of the top row's
+surface particles, where the PPE imposes p = 0). With --max-error the script
+exits with 1 when a run's largest relative error below --min-depth l0 exceeds
+E, or when a fluid particle was lost.
+"""
+import argparse
+import json
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import hydrostatic  # noqa: E402
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("runs", nargs="+")
+    p.add_argument("--from", dest="t_from", type=float, default=1.0)
+    p.add_argument("--min-depth", type=float, default=3.0)
+    p.add_argument("--max-error", type=float)
+    p.add_argument("--png")
+    p.add_argument("--json")
+    a = p.parse_args()
+    ok = True
+    report = {}
+    profiles = {}
+    for run in a.runs:
+        prof = hydrostatic.profile(run, a.t_from)
+        err = hydrostatic.max_relative_error(prof, a.min_depth)
+        scat = hydrostatic.relative_scatter(prof, a.min_depth)
+        counts = prof["fluid_counts"]
+        lost = int(counts.max() - counts.min())
+        name = os.path.basename(os.path.normpath(run))
+        report[name] = {"max_relative_error": err, "relative_scatter": scat, "lost_particles": lost}
+        profiles[name] = prof
+        print(f"{name}: max |p - rho g h| / rho g h below {a.min_depth:g} l0 = {err:.4f}, "
+              f"scatter {scat:.4f}, lost particles {lost}")
+        if a.max_error is not None and (err > a.max_error or lost != 0):
+            ok = False
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump(report, f, indent=2)
+    if a.png:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(5, 5))
+        first = next(iter(profiles.values()))
+        ax.plot(first["p_theory"], first["depth"], "k-", label=r"$\rho g h$")
+        for name, prof in profiles.items():
+            ax.plot(prof["p_mean"], prof["depth"], ".", label=name)
+        ax.invert_yaxis()
+        ax.set_xlabel("time-averaged pressure (Pa)")
+        ax.set_ylabel("depth (m)")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(a.png, dpi=120)
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
