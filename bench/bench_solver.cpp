@@ -55,6 +55,7 @@ struct Options {
   int copy_repeats = 10;
   double copy_mib = 0;  // 0: clamp(4 x LLC, 256 MiB, 1 GiB) per array
   bool large = false;
+  bool gpu_sizes = false;  ///< 3D at about 0.2 M, 1 M and 4 M particles (issue 5)
   std::string filter;
   std::string json_file;
   std::string cases_dir = std::string(MPS_SOURCE_DIR) + "/cases";
@@ -67,7 +68,11 @@ struct Config {
   int a_over_l0;
 };
 
-std::vector<Config> configurations(bool large) {
+std::vector<Config> configurations(bool large, bool gpu_sizes) {
+  if (gpu_sizes)  // walls and dummies included: 0.20 M, 1.0 M and 4.0 M particles
+    return {{"dam_break_3d_a32", "dam_break_3d.toml", 3, 32},
+            {"dam_break_3d_a55", "dam_break_3d.toml", 3, 55},
+            {"dam_break_3d_a88", "dam_break_3d.toml", 3, 88}};
   std::vector<Config> c{{"dam_break_2d_a20", "dam_break_2d.toml", 2, 20},
                         {"dam_break_2d_a40", "dam_break_2d.toml", 2, 40},
                         {"dam_break_3d_a10", "dam_break_3d.toml", 3, 10},
@@ -97,7 +102,7 @@ std::string device_description(exec::Backend b) {
   if (why != nullptr) std::fprintf(stderr, "mps_bench: %s\n", why);
   std::fprintf(stderr,
                "usage: mps_bench [--backend host|cuda] [--threads N] [--steps M]\n"
-               "                 [--case-filter TEXT] [--json FILE] [--large]\n"
+               "                 [--case-filter TEXT] [--json FILE] [--large] [--gpu-sizes]\n"
                "                 [--warmup-time T | --warmup-steps K] [--spmv-repeats R]\n"
                "                 [--copy-mib MIB] [--copy-repeats R] [--cases DIR]\n");
   std::exit(2);
@@ -144,6 +149,8 @@ Options parse(int argc, char** argv) {
       o.cases_dir = value(i);
     } else if (a == "--large") {
       o.large = true;
+    } else if (a == "--gpu-sizes") {
+      o.gpu_sizes = true;
     } else if (a == "--help" || a == "-h") {
       usage(nullptr);
     } else {
@@ -401,7 +408,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::vector<Config> configs;
-  for (const Config& c : configurations(o.large))
+  for (const Config& c : configurations(o.large, o.gpu_sizes))
     if (o.filter.empty() || c.name.find(o.filter) != std::string::npos) configs.push_back(c);
   if (configs.empty()) usage(("no configuration matches '" + o.filter + "'").c_str());
 
