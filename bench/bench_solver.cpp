@@ -71,8 +71,8 @@ struct Config {
 std::vector<Config> configurations(bool large, bool gpu_sizes) {
   if (gpu_sizes)  // walls and dummies included: 0.20 M, 1.0 M and 4.0 M particles
     return {{"dam_break_3d_a32", "dam_break_3d.toml", 3, 32},
-            {"dam_break_3d_a55", "dam_break_3d.toml", 3, 55},
-            {"dam_break_3d_a88", "dam_break_3d.toml", 3, 88}};
+            {"dam_break_3d_a63", "dam_break_3d.toml", 3, 63},
+            {"dam_break_3d_a108", "dam_break_3d.toml", 3, 108}};
   std::vector<Config> c{{"dam_break_2d_a20", "dam_break_2d.toml", 2, 20},
                         {"dam_break_2d_a40", "dam_break_2d.toml", 2, 40},
                         {"dam_break_3d_a10", "dam_break_3d.toml", 3, 10},
