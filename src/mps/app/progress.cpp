@@ -5,12 +5,13 @@
 
 namespace mps::app {
 
-Progress::Progress(double start_time, double end_time, double interval_s)
+Progress::Progress(double start_time, double end_time, double interval_s, long first_step)
     : start_time_(start_time),
       end_time_(end_time),
       interval_s_(interval_s),
       start_(Clock::now()),
-      last_(start_) {}
+      last_(start_),
+      first_step_(first_step) {}
 
 bool Progress::due() const {
   return std::chrono::duration<double>(Clock::now() - last_).count() >= interval_s_;
@@ -36,9 +37,11 @@ std::string format_duration(double s) {
 std::string Progress::line(double time, long step, double dt, std::size_t particles) {
   const auto now = Clock::now();
   const double since_last = std::chrono::duration<double>(now - last_).count();
-  const double steps_per_s =
-      last_step_ >= 0 && since_last > 0 ? double(step - last_step_) / since_last : 0.0;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
+  // The first line has no previous line to compare with: use the whole run.
+  const double steps_per_s = last_step_ >= 0
+                                 ? (since_last > 0 ? double(step - last_step_) / since_last : 0.0)
+                                 : (elapsed > 0 ? double(step - first_step_) / elapsed : 0.0);
   const double done = time - start_time_;
   const double left = end_time_ - time;
   const double eta = done > 0 ? elapsed * left / done : NAN;

@@ -7,7 +7,7 @@ namespace mps::app {
 
 class Progress {
  public:
-  Progress(double start_time, double end_time, double interval_s);
+  Progress(double start_time, double end_time, double interval_s, long first_step = 0);
 
   /// True when a new line is due (every interval_s of wall time).
   bool due() const;
@@ -19,6 +19,7 @@ class Progress {
   using Clock = std::chrono::steady_clock;
   double start_time_, end_time_, interval_s_;
   Clock::time_point start_, last_;
+  long first_step_ = 0;
   long last_step_ = -1;
 };
 
