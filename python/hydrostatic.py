@@ -20,12 +20,12 @@ def profile(run_dir, t_from, rho=None, g=9.81):
     Depth is measured from the mean height of the top row's surface particles
     (the Dirichlet p = 0 particles) in each frame, binned by rows of height l0. Returns a dict with arrays
     depth, p_mean, p_theory (rho g depth), scatter (mean over frames of the
-    standard deviation of p within a row) and the number of fluid particles
-    per frame.
+    standard deviation of p within a row), the number of fluid particles per
+    frame and the bottom-row mean pressure of each frame (a pressure probe).
     """
     l0 = resolved_value(run_dir, "particle_spacing")
     rho = rho or resolved_value(run_dir, "density")
-    sums, sums2, counts, scatter, fluid_counts = {}, {}, {}, {}, []
+    sums, counts, scatter, fluid_counts, bottom = {}, {}, {}, [], []
     for t, path in mps_post.frames(run_dir):
         if t < t_from:
             continue
@@ -40,6 +40,8 @@ def profile(run_dir, t_from, rho=None, g=9.81):
         surf = (d["free_surface"][fluid] == 1) & (y > y.max() - 1.5 * l0)
         depth = (y[surf].mean() if surf.any() else y.max()) - y
         row = np.floor(depth / l0 + 0.5).astype(int)
+        # pressure probe: the mean over the bottom row of fluid particles
+        bottom.append(p[y < y.min() + 0.5 * l0].mean())
         for r in np.unique(row):
             sel = row == r
             sums[r] = sums.get(r, 0.0) + p[sel].sum()
@@ -55,12 +57,19 @@ def profile(run_dir, t_from, rho=None, g=9.81):
         "p_theory": rho * g * depth,
         "scatter": np.array([np.mean(scatter[r]) for r in rows]),
         "fluid_counts": np.array(fluid_counts),
+        "bottom_probe": np.array(bottom),
     }
 
 
 def max_relative_error(prof, min_depth_l0=3.0):
     sel = prof["depth"] > min_depth_l0 * prof["l0"] * (1 + 1e-9)
     return float(np.max(np.abs(prof["p_mean"][sel] - prof["p_theory"][sel]) / prof["p_theory"][sel]))
+
+
+def probe_oscillation(prof):
+    """Standard deviation over the frames of the bottom-row mean pressure, / its mean."""
+    b = prof["bottom_probe"]
+    return float(b.std() / b.mean())
 
 
 def relative_scatter(prof, min_depth_l0=3.0):

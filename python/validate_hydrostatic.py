@@ -36,10 +36,12 @@ def main():
         counts = prof["fluid_counts"]
         lost = int(counts.max() - counts.min())
         name = os.path.basename(os.path.normpath(run))
-        report[name] = {"max_relative_error": err, "relative_scatter": scat, "lost_particles": lost}
+        osc = hydrostatic.probe_oscillation(prof)
+        report[name] = {"max_relative_error": err, "relative_scatter": scat,
+                        "probe_oscillation": osc, "lost_particles": lost}
         profiles[name] = prof
         print(f"{name}: max |p - rho g h| / rho g h below {a.min_depth:g} l0 = {err:.4f}, "
-              f"scatter {scat:.4f}, lost particles {lost}")
+              f"scatter {scat:.4f}, probe oscillation {osc:.4f}, lost particles {lost}")
         if a.max_error is not None and (err > a.max_error or lost != 0):
             ok = False
     if a.json:
