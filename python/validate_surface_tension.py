@@ -10,7 +10,7 @@ plots into docs/img/:
   against the Laplace jump (d - 1) sigma / R, R the volume-equivalent radius;
 - oscillating_drop_2d / _3d: rms(x) - rms(y) against time; period against
   Rayleigh-Lamb (2D: omega^2 = 6 sigma/(rho R^3), 3D: 8 sigma/(rho R^3));
-- square_drop_2d: r_max / r_min of the free-surface particles against time;
+- square_drop_2d: r_max / r_min of the outline (outermost particle of 32 sectors);
 - sessile_drop_2d at 60 and 120 degrees: circle fitted to the free surface,
   contact angle at the wall y = 0.
 """
@@ -117,16 +117,19 @@ def oscillation(directory, dim, r):
 def square(directory):
     fr = load(directory, 2)
     t, q = [], []
-    for ti, x, _, fs in fr:
-        r = np.linalg.norm(x - x.mean(0), axis=1)[fs > 0]
+    for ti, x, _, _ in fr:
+        d = x - x.mean(0)
+        r = np.linalg.norm(d, axis=1)
+        k = ((np.arctan2(d[:, 1], d[:, 0]) + np.pi) / (2 * np.pi) * 32).astype(int) % 32
+        rout = np.array([r[k == i].max() for i in range(32) if np.any(k == i)])  # outline
         t.append(ti)
-        q.append(r.max() / r.min())
+        q.append(rout.max() / rout.min())
     print(f"square drop: r_max/r_min {q[0]:.3f} at t = 0, {np.mean(q[len(q) // 2:]):.3f} "
           f"(mean over t > {t[len(t) // 2]:.2f} s)")
     plt.figure(figsize=(5, 3.5))
     plt.plot(t, q)
     plt.xlabel("t (s)")
-    plt.ylabel("r_max / r_min of the surface")
+    plt.ylabel("outline r_max / r_min")
     plt.title("Square drop 2D (24 l0)")
     plt.tight_layout()
     plt.savefig(os.path.join(IMG, "st_square_2d.png"), dpi=100)

@@ -69,7 +69,8 @@ struct DropSample {
   double extent[3] = {0, 0, 0};  ///< max - min of fluid positions per axis
   double rms[3] = {0, 0, 0};     ///< sqrt(<(x_d - c_d)^2>) over fluid particles
   double kinetic = 0;
-  double r_max = 0, r_min = 0;  ///< of free-surface particles about the centroid
+  double r_max = 0, r_min = 0;              ///< of free-surface particles about the centroid
+  double outline_max = 0, outline_min = 0;  ///< 2D: outermost particle per sector
 };
 
 struct DropResult {
@@ -123,6 +124,19 @@ DropSample sample_drop(ParticleSet<D>& ps, double radius, double t, double kinet
     }
   }
   for (int d = 0; d < D; ++d) s.rms[d] = std::sqrt(s.rms[d]);
+  // Outline in 2D: the outermost particle of each of 32 angular sectors
+  // (robust against interior particles flagged as surface).
+  if (D == 2) {
+    double rout[32] = {};
+    for (std::size_t i = 0; i < n; ++i) {
+      const double dx = x[i][0] - c[0], dy = x[i][1] - c[1];
+      const int k =
+          static_cast<int>(std::floor((std::atan2(dy, dx) + M_PI) / (2 * M_PI) * 32)) & 31;
+      rout[k] = std::max(rout[k], std::sqrt(dx * dx + dy * dy));
+    }
+    s.outline_max = *std::max_element(rout, rout + 32);
+    s.outline_min = *std::min_element(rout, rout + 32);
+  }
   s.p_inner = nin > 0 ? sin / nin : 0;
   s.p_interior = nint > 0 ? sint / nint : 0;
   return s;

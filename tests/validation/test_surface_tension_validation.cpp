@@ -125,22 +125,22 @@ TEST(SurfaceTensionValidation, SquareDropRelaxesTowardsCircle) {
   solver.initialize(true);
   const double r = volume_radius(2, ps.size(), s.particle_spacing);
   const DropSample s0 = sample_drop(ps, r, 0, 0);
-  const double start = s0.r_max / s0.r_min;  // sqrt(2) for the lattice square
+  const double start = s0.outline_max / s0.outline_min;  // about sqrt(2) for the square
   double late = 0, n = 0;
   while (solver.time() < 0.3) {
     solver.step();
     if (solver.time() > 0.2) {
       const DropSample q = sample_drop(ps, r, solver.time(), 0);
-      late += q.r_max / q.r_min;
+      late += q.outline_max / q.outline_min;
       n += 1;
     }
   }
   late /= n;
-  std::printf("square drop: r_max / r_min of the surface %.3f at t = 0, %.3f at t = 0.2-0.3 s\n",
-              start, late);
-  // A circle of surface particles on a lattice has r_max / r_min ~ 1 + 1/R
-  // (1.08 at R = 13.5 l0); the square starts at 1.41. Halving the excess is
-  // the relaxation the model must show within ~2 capillary times.
+  std::printf("square drop: outline r_max / r_min %.3f at t = 0, %.3f at t = 0.2-0.3 s\n", start,
+              late);
+  // The outline (outermost particle of 32 sectors) of a lattice circle has
+  // r_max / r_min ~ 1 + 1/R (1.07 at R = 13.5 l0); the square starts near 1.41. Halving the excess
+  // is the relaxation the model must show within ~2 capillary times.
   EXPECT_LT(late - 1, 0.5 * (start - 1));
 }
 
