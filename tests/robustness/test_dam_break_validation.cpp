@@ -6,10 +6,9 @@
 // the fluid particles off the free surface. Measured at l0 = a/10 (double,
 // 2 threads, kondo_koshizuka2011 + iribe_nakaza2011): at most 0.020 over
 // the run, 0.013 on average. The bounds below (0.04 at any step, 0.025 on
-// average) are twice that: a regression of the source term or of the PND
-// history (e.g. a restart that loses pnd_k/pnd_km1, or the standard source
-// term without relaxation) drives the error past 0.05 within a few hundred
-// steps, while round-off and thread-count differences stay far below them.
+// average) are twice that: loose enough for round-off, thread-count and
+// platform differences, tight enough that a doubling of the compression
+// error (a regression of the source term, the PND history or the PPE) fails.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -52,7 +52,9 @@ class OutputWriter {
   /// A fresh run starts an empty collection; a restart passes the loaded
   /// one and the number of frames already written.
   OutputWriter(const Case& c, PvdCollection pvd, std::size_t frames)
-      : case_(c), host_(exec::Backend::host), pvd_(std::move(pvd)), frames_(frames) {}
+      : case_(c), host_(exec::Backend::host), pvd_(std::move(pvd)), frames_(frames) {
+    if (!pvd_.entries().empty()) last_frame_time_ = pvd_.entries().back().time;
+  }
 
   void frame(ParticleSet<D>& particles, double time) {
     host_.copy_from(particles);
@@ -274,7 +276,7 @@ int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend) {
         log.error("the run diverged at step {} (t = {:.6f} s): {}", good.step + 1, e.time(),
                   e.what());
         particles.copy_from(last_good);
-        out.frame(particles, good.time);
+        if (out.last_frame_time() < good.time) out.frame(particles, good.time);
         log.error("the last good state (step {}, t = {:.6f} s) is frame {} in {}", good.step,
                   good.time, out.frames() - 1, dir);
         checkpoint(particles, good, last_good_search);
