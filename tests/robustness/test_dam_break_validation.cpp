@@ -1,6 +1,6 @@
 // Validation (label validation): the 2D dam break of cases/dam_break_2d.toml
-// at l0 = a/10 runs to T = t sqrt(2g/a) = 10 (t = 0.77 s) without losing a
-// particle and with a bounded volume error.
+// at l0 = a/10 runs to t = 0.77 s (T = t sqrt(g/a) = 10, T = t sqrt(2g/a) =
+// 14.3) without losing a particle and with a bounded volume error.
 //
 // The volume error is stats.csv's mean_pnd_error: mean |n* - n0| / n0 over
 // the fluid particles off the free surface. Measured at l0 = a/10 (double,
@@ -25,8 +25,11 @@ TEST(DamBreakValidation, RunsToT10WithoutLosingParticlesAndWithBoundedVolumeErro
   test::TempDir dir;
   const std::string out = dir.file("out");
   const double a = 0.05715, g = 9.81;
-  const double t_end = 10.0 / std::sqrt(2 * g / a);
-  ASSERT_NEAR(t_end, 0.77, 0.005);
+  // T = t sqrt(2g/a) (python/validate_dam_break.py) reaches 10 at t = 0.54 s;
+  // the run goes on to t = 0.77 s, where T = t sqrt(g/a) (the other
+  // convention in the literature) reaches 10 too, T = t sqrt(2g/a) = 14.3.
+  const double t_end = 0.77;
+  ASSERT_GT(t_end * std::sqrt(g / a), 10.0);
   const auto r =
       test::run_mps({"run", test::source_path("cases/dam_break_2d.toml"), "--out", out, "--set",
                      "simulation.particle_spacing=0.005715", "--set", "simulation.end_time=0.77",
