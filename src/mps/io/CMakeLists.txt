@@ -8,6 +8,7 @@ add_library(mps_io STATIC
   case_doc.cpp
   toml_values.cpp
   vtu_writer.cpp
+  vtu_reader.cpp
   pvd_collection.cpp
   stats_csv.cpp
   summary_json.cpp
