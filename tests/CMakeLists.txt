@@ -22,7 +22,7 @@ function(mps_add_gtest)
   endforeach()
 endfunction()
 
-foreach(dir unit neighbor setup io backend regression validation robustness fuzz)
+foreach(dir unit neighbor setup io backend regression validation robustness fuzz app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

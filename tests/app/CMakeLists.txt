@@ -1,0 +1,16 @@
+find_package(PNG REQUIRED)
+mps_add_gtest(NAME mps_app_tests
+  SOURCES
+    test_vtu_reader.cpp
+    test_render.cpp
+  LIBS mps_app PNG::PNG
+  LABELS unit app)
+
+# Smoke test of the paper's milk-crown case at a coarse spacing: a few steps,
+# particle count, no particle lost, every field finite (docs/milk_crown.md).
+add_test(NAME milk_crown_paper_smoke
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_milk_crown_smoke.py
+          $<TARGET_FILE:mps> ${PROJECT_SOURCE_DIR}/cases/milk_crown_paper.toml
+          ${CMAKE_CURRENT_BINARY_DIR}/milk_crown_smoke)
+set_tests_properties(milk_crown_paper_smoke PROPERTIES
+  ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=PASSIVE" LABELS "regression;app" TIMEOUT 300)
