@@ -51,8 +51,8 @@ struct SolverParams {
   SurfaceTensionModel surface_tension_model = SurfaceTensionModel::none;
   Real relaxation = 0.2;           ///< gamma_r of the standard source term
   Real compressibility = 0.45e-9;  ///< alpha_c (1/Pa), added to the PPE diagonal
-  Real kk_beta = 0.95;             ///< beta of kondo_koshizuka2011
-  Real kk_gamma = 0.05;            ///< gamma of kondo_koshizuka2011
+  Real kk_beta = 0.8;              ///< beta of kondo_koshizuka2011 (docs/validation.md study)
+  Real kk_gamma = 0.2;             ///< gamma of kondo_koshizuka2011 (docs/validation.md study)
   Real re_pnd = 2.1;               ///< radii as multiples of l0
   Real re_gradient = 2.1;
   Real re_laplacian = 3.1;
