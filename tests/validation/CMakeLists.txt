@@ -15,16 +15,17 @@ mps_add_gtest(NAME mps_surface_tension_validation SOURCES test_surface_tension_v
 set(MPS_PY /usr/bin/python3)
 function(mps_add_case_check name case checker)
   cmake_parse_arguments(C "" "LABELS" "SETS;CHECK_ARGS" ${ARGN})
-  set(dir ${CMAKE_CURRENT_BINARY_DIR}/runs/${name})
-  set(sets "")
+  set(args "")
   foreach(s ${C_SETS})
-    list(APPEND sets --set ${s})
+    list(APPEND args --set ${s})
   endforeach()
   if(NOT C_LABELS)
     set(C_LABELS validation)
   endif()
   add_test(NAME ${name}
-    COMMAND sh -c "\"$<TARGET_FILE:mps>\" run \"${PROJECT_SOURCE_DIR}/cases/${case}\" --out \"${dir}\" ${sets} > \"${dir}.log\" 2>&1 || { tail -n 20 \"${dir}.log\"; exit 1; }; ${MPS_PY} \"${PROJECT_SOURCE_DIR}/python/${checker}\" \"${dir}\" ${C_CHECK_ARGS}")
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_case_check.sh $<TARGET_FILE:mps> ${MPS_PY}
+            ${PROJECT_SOURCE_DIR}/cases/${case} ${CMAKE_CURRENT_BINARY_DIR}/runs/${name}
+            ${PROJECT_SOURCE_DIR}/python/${checker} ${args} -- ${C_CHECK_ARGS})
   set_tests_properties(${name} PROPERTIES LABELS "${C_LABELS}" TIMEOUT 3600
     ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=PASSIVE")
 endfunction()

@@ -1,6 +1,7 @@
 #include "mps/time/solver.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -32,7 +33,10 @@ std::size_t mark_escaped(exec::Backend b, ParticleView<D> p, Vec<D> lo, Vec<D> h
   return exec::reduce_sum<std::size_t>(
       b, "domain_check", p.n, MPS_LAMBDA(std::size_t i) {
         bool inside = true;
-        for (int d = 0; d < D; ++d) inside = inside && p.pos[i][d] >= lo[d] && p.pos[i][d] <= hi[d];
+        // Written so that a NaN coordinate counts as inside: non-finite
+        // particles are a divergence (check_state), never a silent removal.
+        for (int d = 0; d < D; ++d)
+          inside = inside && !(p.pos[i][d] < lo[d] || p.pos[i][d] > hi[d]);
         keep[i] = inside ? 1 : 0;
         return std::size_t(inside ? 0 : 1);
       });
@@ -174,10 +178,12 @@ template <int D>
 StepReport Solver<D>::step() {
   const exec::Backend b = backend_;
   const Real dt = next_dt();
-  if (!(dt >= params_.dt_min))
-    throw DivergenceError("time step collapsed to dt = " + std::to_string(dt) +
-                              " s (dt_min = " + std::to_string(params_.dt_min) + " s)",
-                          step_, time_);
+  if (!(dt >= params_.dt_min)) {
+    char msg[160];
+    std::snprintf(msg, sizeof msg, "time step collapsed to dt = %.3g s (dt_min = %.3g s)",
+                  static_cast<double>(dt), static_cast<double>(params_.dt_min));
+    throw DivergenceError(msg, step_, time_);
+  }
   StepReport rep;
   const std::size_t n0 = particles_.size();
   vec_scratch_.resize(n0);
