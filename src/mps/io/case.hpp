@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "mps/setup/geometry.hpp"
-#include "mps/time/params.hpp"
+#include "mps/core/params.hpp"
 
 namespace mps {
 
