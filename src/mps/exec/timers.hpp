@@ -35,9 +35,14 @@ class ScopedTimer {
   ScopedTimer(Backend b, const char* label, std::size_t items)
       : backend_(b), label_(label), items_(items), start_(std::chrono::steady_clock::now()) {}
   ~ScopedTimer() {
-    synchronize(backend_);
-    const auto end = std::chrono::steady_clock::now();
-    Timers::global().add(label_, std::chrono::duration<double>(end - start_).count(), items_);
+    // A destructor must not throw (it may run while an exception unwinds);
+    // a failing launch has already reported itself through cuda_check.
+    try {
+      synchronize(backend_);
+      const auto end = std::chrono::steady_clock::now();
+      Timers::global().add(label_, std::chrono::duration<double>(end - start_).count(), items_);
+    } catch (...) {
+    }
   }
   ScopedTimer(const ScopedTimer&) = delete;
   ScopedTimer& operator=(const ScopedTimer&) = delete;
