@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "mps/setup/geometry.hpp"
 #include "mps/core/params.hpp"
+#include "mps/setup/geometry.hpp"
 
 namespace mps {
 

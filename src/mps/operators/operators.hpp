@@ -5,11 +5,11 @@
 // neighbour list (built for the largest radius) by its own radius.
 #include <cstddef>
 
+#include "mps/core/params.hpp"
 #include "mps/core/particle_set.hpp"
+#include "mps/core/scheme_constants.hpp"
 #include "mps/exec/buffer.hpp"
 #include "mps/neighbor/neighbor_search.hpp"
-#include "mps/core/params.hpp"
-#include "mps/core/scheme_constants.hpp"
 
 namespace mps::ops {
 

@@ -6,11 +6,11 @@
 // Unknowns are fluid and wall particles off the free surface. Surface
 // particles are Dirichlet p = 0 (identity rows; their columns vanish, which
 // keeps A symmetric); dummy particles take no part in the PPE.
+#include "mps/core/params.hpp"
 #include "mps/core/particle_set.hpp"
+#include "mps/core/scheme_constants.hpp"
 #include "mps/neighbor/neighbor_search.hpp"
 #include "mps/ppe/csr_matrix.hpp"
-#include "mps/core/params.hpp"
-#include "mps/core/scheme_constants.hpp"
 
 namespace mps::ppe {
 

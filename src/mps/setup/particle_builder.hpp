@@ -3,10 +3,10 @@
 #include <array>
 #include <cstddef>
 
+#include "mps/core/params.hpp"
 #include "mps/core/particle_set.hpp"
 #include "mps/setup/geometry.hpp"
 #include "mps/setup/geometry_error.hpp"
-#include "mps/core/params.hpp"
 
 namespace mps {
 

@@ -5,12 +5,12 @@
 //   free surface -> PPE assemble + solve -> p >= 0 -> gradient -> u, r.
 #include <cstddef>
 
+#include "mps/core/params.hpp"
 #include "mps/core/particle_set.hpp"
+#include "mps/core/scheme_constants.hpp"
 #include "mps/neighbor/neighbor_search.hpp"
 #include "mps/ppe/pcg.hpp"
 #include "mps/ppe/pressure_system.hpp"
-#include "mps/core/params.hpp"
-#include "mps/core/scheme_constants.hpp"
 #include "mps/time/step_report.hpp"
 
 namespace mps {
