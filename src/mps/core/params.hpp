@@ -70,7 +70,8 @@ struct SolverParams {
   Preconditioner preconditioner = Preconditioner::jacobi;
   Real ppe_tolerance = 1.0e-8;  ///< relative residual ||r|| / ||b||
   int ppe_max_iterations = 2000;
-  int ppe_max_failures = 5;  ///< consecutive unconverged solves before the run stops
+  int ppe_max_failures = 5;    ///< consecutive unconverged solves before the run stops
+  bool ppe_warm_start = true;  ///< initial guess: the previous step's pressure (else zero)
 
   // time step
   Real courant = 0.2;

@@ -176,6 +176,8 @@ std::vector<P> ppe_params() {
       integer<Case>("ppe.max_failures", MPS_FIELD(solver.ppe_max_failures), "",
                     "consecutive unconverged solves before the run stops")
           .ge(1),
+      boolean<Case>("ppe.warm_start", MPS_FIELD(solver.ppe_warm_start),
+                    "start each solve from the previous pressure (else from zero)"),
   };
 }
 

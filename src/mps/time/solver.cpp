@@ -102,6 +102,12 @@ void start_pnd_history(exec::Backend b, ParticleView<D> p) {
 }
 
 template <int D>
+void zero_pressure(exec::Backend b, ParticleView<D> p) {
+  exec::parallel_for(
+      b, "pressure_zero", p.n, MPS_LAMBDA(std::size_t i) { p.pressure[i] = 0; });
+}
+
+template <int D>
 Vec<D> to_vec(const std::array<Real, 3>& a) {
   Vec<D> v;
   for (int d = 0; d < D; ++d) v[d] = a[static_cast<std::size_t>(d)];
@@ -210,6 +216,7 @@ StepReport Solver<D>::step() {
   rep.surface_particles = ops::detect_free_surface(b, p, nl, params_, constants_);
 
   system_.assemble(p, nl, params_, constants_, dt);
+  if (!params_.ppe_warm_start) detail::zero_pressure(b, p);
   const ppe::SolveResult solve =
       pcg_.solve(system_.matrix().view(), system_.rhs(), p.pressure,
                  params_.preconditioner == Preconditioner::jacobi ? system_.inv_diag()
