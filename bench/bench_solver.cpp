@@ -86,18 +86,6 @@ std::vector<Config> configurations(bool large, bool gpu_sizes) {
   return c;
 }
 
-std::string device_description(exec::Backend b) {
-  if (b == exec::Backend::cuda) return exec::cuda_device_description();
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("model name", 0) == 0) {
-      const auto colon = line.find(':');
-      if (colon != std::string::npos) return line.substr(colon + 2);
-    }
-  return "unknown CPU";
-}
-
 [[noreturn]] void usage(const char* why) {
   if (why != nullptr) std::fprintf(stderr, "mps_bench: %s\n", why);
   std::fprintf(stderr,
@@ -412,7 +400,7 @@ int main(int argc, char** argv) {
     if (o.filter.empty() || c.name.find(o.filter) != std::string::npos) configs.push_back(c);
   if (configs.empty()) usage(("no configuration matches '" + o.filter + "'").c_str());
 
-  const std::string device = device_description(o.backend);
+  const std::string device = exec::device_description(o.backend);
   const std::size_t llc = exec::last_level_cache_bytes(o.backend);
   std::size_t copy_bytes =
       std::clamp<std::size_t>(4 * llc, std::size_t(256) << 20, std::size_t(1) << 30);

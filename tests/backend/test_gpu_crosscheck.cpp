@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "../support/tank.hpp"
 #include "mps/exec/space.hpp"
 #include "mps/setup/particle_builder.hpp"
 #include "mps/time/solver.hpp"
@@ -64,16 +65,8 @@ void compare(const Geometry& g, SolverParams s, int steps) {
 }
 
 Geometry dam_break(int dim, double a) {
-  Geometry g;
-  FluidBox f;
-  f.min = {0, 0, 0};
-  f.max = {a, 2 * a, dim == 3 ? a : 0};
-  g.fluid_boxes.push_back(f);
-  Container c;
-  c.min = {0, 0, 0};
-  c.max = {5 * a, 3 * a, dim == 3 ? a : 0};
-  g.containers.push_back(c);
-  return g;
+  const double depth = dim == 3 ? a : 0;
+  return test::water_in_tank({a, 2 * a, depth}, {5 * a, 3 * a, depth});
 }
 
 SolverParams params(int dim, double l0) {

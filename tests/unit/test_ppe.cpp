@@ -7,6 +7,7 @@
 #include <map>
 #include <random>
 
+#include "../support/tank.hpp"
 #include "mps/neighbor/neighbor_search.hpp"
 #include "mps/operators/operators.hpp"
 #include "mps/ppe/pcg.hpp"
@@ -28,16 +29,7 @@ struct Fixture {
     s.dimension = 2;
     s.particle_spacing = 0.01;
     s.source_term = st;
-    Geometry g;
-    FluidBox f;
-    f.min = {0, 0, 0};
-    f.max = {0.3, 0.2, 0};
-    g.fluid_boxes.push_back(f);
-    Container box;
-    box.min = {0, 0, 0};
-    box.max = {0.3, 0.3, 0};
-    g.containers.push_back(box);
-    p = build_particles<2>(g, s);
+    p = build_particles<2>(test::water_in_tank({0.3, 0.2, 0}, {0.3, 0.3, 0}), s);
     c = make_scheme_constants(s);
     // A random compression so that the source term is not trivial.
     std::mt19937 rng(11);

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "../support/tank.hpp"
 #include "mps/kernels/lattice.hpp"
 #include "mps/setup/particle_builder.hpp"
 #include "mps/time/solver.hpp"
@@ -18,22 +19,9 @@ SolverParams tank_params() {
   return s;
 }
 
-Geometry tank_2d() {
-  Geometry g;
-  FluidBox f;
-  f.min = {0, 0, 0};
-  f.max = {0.2, 0.2, 0};
-  g.fluid_boxes.push_back(f);
-  Container c;
-  c.min = {0, 0, 0};
-  c.max = {0.2, 0.3, 0};
-  g.containers.push_back(c);
-  return g;
-}
-
 TEST(SolverSetup, InteriorPndEqualsLatticeN0) {
   const SolverParams s = tank_params();
-  ParticleSet<2> p = build_particles<2>(tank_2d(), s);
+  ParticleSet<2> p = build_particles<2>(test::water_in_tank({0.2, 0.2, 0}, {0.2, 0.3, 0}), s);
   Solver<2> solver(s, p, 0.0, 0);
   solver.initialize(true);
   const double n0 = kernels::lattice_constants(2, s.re_pnd).n0;

@@ -2,7 +2,6 @@
 
 #include <sstream>
 
-#include "mps/app/run_summary.hpp"
 #include "mps/exec/config.hpp"
 #include "mps/exec/space.hpp"
 
@@ -13,7 +12,7 @@ std::string info_text() {
   o << "mps " << MPS_VERSION << " (Moving Particle Semi-implicit)\n"
     << "precision:  " << (sizeof(Real) == 8 ? "double" : "single") << "\n"
     << "backends:   host" << (exec::cuda_compiled() ? ", cuda" : "") << "\n"
-    << "host:       " << host_description() << "\n"
+    << "host:       " << exec::host_description() << "\n"
     << "threads:    " << exec::host_threads() << " OpenMP thread(s)\n"
     << "gpu:        " << exec::cuda_device_description() << "\n";
   return o.str();

@@ -1,22 +1,8 @@
 #include "mps/app/run_summary.hpp"
 
-#include <fstream>
-
 #include "mps/io/summary_json.hpp"
 
 namespace mps::app {
-
-std::string host_description() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("model name", 0) == 0) {
-      const auto colon = line.find(':');
-      if (colon != std::string::npos) return line.substr(colon + 2);
-    }
-  }
-  return "unknown CPU";
-}
 
 void write_run_summary(const Case& c, const std::array<std::size_t, 3>& kinds, const RunTotals& t,
                        exec::Backend backend, const std::string& path) {
@@ -32,7 +18,7 @@ void write_run_summary(const Case& c, const std::array<std::size_t, 3>& kinds, c
   s.wall_seconds = t.wall_s;
   s.threads = exec::host_threads();
   s.backend = exec::to_string(backend);
-  s.device = backend == exec::Backend::cuda ? exec::cuda_device_description() : host_description();
+  s.device = exec::device_description(backend);
   s.precision = sizeof(Real) == 8 ? "double" : "single";
   s.ppe_iterations = t.ppe_iterations;
   if (t.wall_s > 0) s.particle_steps_per_second = double(t.particle_steps) / t.wall_s;

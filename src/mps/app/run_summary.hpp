@@ -14,7 +14,6 @@ struct RunTotals {
   long steps = 0;
   long long particle_steps = 0;
   long long ppe_iterations = 0;
-  long ppe_failures = 0;
   double start_time = 0, end_time = 0, wall_s = 0;
   std::string status = "completed";
 
@@ -22,12 +21,8 @@ struct RunTotals {
     ++steps;
     particle_steps += static_cast<long long>(r.particles);
     ppe_iterations += r.ppe_iterations;
-    if (!r.ppe_converged) ++ppe_failures;
   }
 };
-
-/// A one-line description of the CPU (model name from /proc/cpuinfo).
-std::string host_description();
 
 void write_run_summary(const Case& c, const std::array<std::size_t, 3>& kinds, const RunTotals& t,
                        exec::Backend backend, const std::string& path);

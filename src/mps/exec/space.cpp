@@ -1,5 +1,6 @@
 #include "mps/exec/space.hpp"
 
+#include <fstream>
 #include <stdexcept>
 #include <string>
 
@@ -61,6 +62,22 @@ std::string cuda_device_description() {
 #else
   return "CUDA not compiled in (configure with -DMPS_ENABLE_CUDA=ON)";
 #endif
+}
+
+std::string host_description() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(colon + 2);
+    }
+  }
+  return "unknown CPU";
+}
+
+std::string device_description(Backend b) {
+  return b == Backend::cuda ? cuda_device_description() : host_description();
 }
 
 void synchronize(Backend b) {

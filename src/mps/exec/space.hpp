@@ -20,6 +20,12 @@ bool cuda_device_available();
 /// Human-readable description of the CUDA device, or why there is none.
 std::string cuda_device_description();
 
+/// One line describing the CPU (model name from /proc/cpuinfo).
+std::string host_description();
+
+/// The CPU for the host backend, the GPU for cuda.
+std::string device_description(Backend b);
+
 /// Blocks until all device work has finished (no-op on the host).
 void synchronize(Backend b);
 
