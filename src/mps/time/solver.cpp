@@ -42,19 +42,25 @@ std::size_t mark_escaped(exec::Backend b, ParticleView<D> p, Vec<D> lo, Vec<D> h
       });
 }
 
-template <int D>
-Real max_fluid_speed(exec::Backend b, ParticleView<D> p) {
-  return std::sqrt(exec::reduce_max<Real>(
-      b, "max_speed", p.n,
-      MPS_LAMBDA(std::size_t i) { return p.is_fluid(i) ? norm2(p.vel[i]) : Real(0); }));
-}
+/// max |u|^2 and sum |u|^2 over fluid particles, in one pass.
+struct SpeedSums {
+  Real max2 = 0, sum2 = 0;
+};
+struct SpeedSumsOp {
+  MPS_HD SpeedSums operator()(const SpeedSums& a, const SpeedSums& b) const {
+    return SpeedSums{a.max2 < b.max2 ? b.max2 : a.max2, a.sum2 + b.sum2};
+  }
+};
 
 template <int D>
-Real kinetic_energy(exec::Backend b, ParticleView<D> p, Real mass) {
-  return Real(0.5) * mass *
-         exec::reduce_sum<Real>(
-             b, "kinetic_energy", p.n,
-             MPS_LAMBDA(std::size_t i) { return p.is_fluid(i) ? norm2(p.vel[i]) : Real(0); });
+SpeedSums speed_sums(exec::Backend b, ParticleView<D> p) {
+  return exec::reduce<SpeedSums>(
+      b, "speed_sums", p.n,
+      MPS_LAMBDA(std::size_t i) {
+        const Real u2 = p.is_fluid(i) ? norm2(p.vel[i]) : Real(0);
+        return SpeedSums{u2, u2};
+      },
+      SpeedSumsOp{}, SpeedSums{});
 }
 
 /// Mean |n* - n0| / n0 over fluid particles off the free surface.
@@ -141,7 +147,7 @@ void Solver<D>::initialize(bool fresh_history) {
   ops::compute_pnd(backend_, p, neighbors_.list(), constants_.re_pnd, p.pnd);
   if (fresh_history) detail::start_pnd_history(backend_, p);
   ops::detect_free_surface(backend_, p, neighbors_.list(), params_, constants_);
-  max_speed_ = detail::max_fluid_speed(backend_, p);
+  max_speed_ = std::sqrt(detail::speed_sums(backend_, p).max2);
 }
 
 template <int D>
@@ -249,13 +255,14 @@ StepReport Solver<D>::step() {
                               std::to_string(solve.relative_residual) + ")",
                           step_, time_);
 
-  max_speed_ = detail::max_fluid_speed(b, p);
+  const detail::SpeedSums speeds = detail::speed_sums(b, p);
+  max_speed_ = std::sqrt(speeds.max2);
   rep.step = step_;
   rep.time = time_;
   rep.dt = dt;
   rep.particles = n;
   rep.max_speed = max_speed_;
-  rep.kinetic_energy = detail::kinetic_energy(b, p, constants_.particle_mass);
+  rep.kinetic_energy = Real(0.5) * constants_.particle_mass * speeds.sum2;
   return rep;
 }
 
