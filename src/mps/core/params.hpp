@@ -31,7 +31,11 @@ enum class SurfaceDetection {
 
 enum class PpeSolver { cg };
 
-enum class Preconditioner { none, jacobi };
+enum class Preconditioner {
+  none,
+  jacobi,    ///< diagonal
+  multigrid  ///< aggregation multigrid V-cycle (ppe/multigrid.hpp)
+};
 
 enum class OutOfDomain { remove, error };
 

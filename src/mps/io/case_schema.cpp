@@ -164,8 +164,12 @@ std::vector<P> ppe_params() {
                               "linear solver of the PPE"),
       choice<Case, Preconditioner>(
           "ppe.preconditioner", MPS_FIELD(solver.preconditioner),
-          {{"none", Preconditioner::none}, {"jacobi", Preconditioner::jacobi}},
-          "preconditioner of the PPE solver"),
+          {{"none", Preconditioner::none},
+           {"jacobi", Preconditioner::jacobi},
+           {"multigrid", Preconditioner::multigrid}},
+          "preconditioner of the PPE solver: jacobi (diagonal), or multigrid (one V-cycle of "
+          "aggregation multigrid per CG iteration, aggregates from the particles' cells: fewer "
+          "iterations, growing far slower with the resolution; see docs/performance.md)"),
       real<Case>("ppe.tolerance", MPS_FIELD(solver.ppe_tolerance), "",
                  "relative residual ||r|| / ||b|| at which the solve stops")
           .gt(0)

@@ -98,4 +98,75 @@ SolveResult PcgSolver::solve(const CsrView& a, exec::View<const Real> rhs, exec:
   return result;
 }
 
+SolveResult PcgSolver::solve(const CsrView& a, exec::View<const Real> rhs, exec::View<Real> x,
+                             MultigridPreconditioner& mg, Real tolerance, int max_iterations) {
+  const std::size_t n = a.rows;
+  r_.resize(n);
+  z_.resize(n);
+  p_.resize(n);
+  q_.resize(n);
+  exec::View<Real> r = r_.view(), z = z_.view(), p = p_.view(), q = q_.view();
+  const CsrView m = a;
+  const exec::Backend b = backend_;
+
+  const Real bnorm = std::sqrt(exec::reduce_sum<Real>(
+      b, "pcg_norm_b", n, MPS_LAMBDA(std::size_t i) { return rhs[i] * rhs[i]; }));
+  SolveResult result;
+  if (bnorm == Real(0)) {
+    exec::parallel_for(
+        b, "pcg_zero", n, MPS_LAMBDA(std::size_t i) { x[i] = 0; });
+    result.converged = true;
+    return result;
+  }
+  const Real rr0 = exec::reduce_sum<Real>(
+      b, "pcg_init", n, MPS_LAMBDA(std::size_t i) {
+        const Real ri = rhs[i] - detail::row_times(m, i, x.data());
+        r[i] = ri;
+        return ri * ri;
+      });
+  result.relative_residual = std::sqrt(rr0) / bnorm;
+  if (result.relative_residual <= tolerance) {
+    result.converged = true;
+    return result;
+  }
+  mg.apply(r, z);
+  Real rz = exec::reduce_sum<Real>(
+      b, "pcg_rz", n, MPS_LAMBDA(std::size_t i) {
+        p[i] = z[i];
+        return r[i] * z[i];
+      });
+  for (int it = 1; it <= max_iterations; ++it) {
+    const Real pq = exec::reduce_sum<Real>(
+        b, "pcg_spmv_dot", n, MPS_LAMBDA(std::size_t i) {
+          const Real qi = detail::row_times(m, i, p.data());
+          q[i] = qi;
+          return p[i] * qi;
+        });
+    if (!(pq > Real(0)) || !(rz > Real(0))) break;  // not SPD or breakdown: unconverged
+    const Real alpha = rz / pq;
+    const Real rr = exec::reduce_sum<Real>(
+        b, "pcg_update", n, MPS_LAMBDA(std::size_t i) {
+          x[i] += alpha * p[i];
+          const Real ri = r[i] - alpha * q[i];
+          r[i] = ri;
+          return ri * ri;
+        });
+    result.iterations = it;
+    result.relative_residual = std::sqrt(rr) / bnorm;
+    if (!std::isfinite(result.relative_residual)) break;
+    if (result.relative_residual <= tolerance) {
+      result.converged = true;
+      break;
+    }
+    mg.apply(r, z);
+    const Real rz_next = exec::reduce_sum<Real>(
+        b, "pcg_rz", n, MPS_LAMBDA(std::size_t i) { return r[i] * z[i]; });
+    const Real beta = rz_next / rz;
+    rz = rz_next;
+    exec::parallel_for(
+        b, "pcg_direction", n, MPS_LAMBDA(std::size_t i) { p[i] = z[i] + beta * p[i]; });
+  }
+  return result;
+}
+
 }  // namespace mps::ppe

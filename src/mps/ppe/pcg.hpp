@@ -4,6 +4,7 @@
 // x/r updates with z = M^-1 r and (r, z), (r, r).
 #include "mps/exec/buffer.hpp"
 #include "mps/ppe/csr_matrix.hpp"
+#include "mps/ppe/multigrid.hpp"
 
 namespace mps::ppe {
 
@@ -21,6 +22,12 @@ class PcgSolver {
   /// preconditioner (1 / A_ii); an empty view means no preconditioner.
   SolveResult solve(const CsrView& a, exec::View<const Real> b, exec::View<Real> x,
                     exec::View<const Real> inv_diag, Real tolerance, int max_iterations);
+
+  /// The same with z = M^-1 r one multigrid V-cycle (mg must be set up for
+  /// a). The cycle is a separate pass, so an iteration has four: q = A p
+  /// with (p, q); x, r with (r, r); the cycle; (r, z); then p.
+  SolveResult solve(const CsrView& a, exec::View<const Real> b, exec::View<Real> x,
+                    MultigridPreconditioner& mg, Real tolerance, int max_iterations);
 
  private:
   exec::Buffer<Real> r_, z_, p_, q_;

@@ -132,6 +132,8 @@ Solver<D>::Solver(const SolverParams& params, ParticleSet<D>& particles, double 
       neighbors_(particles.backend()),
       system_(particles.backend()),
       pcg_(particles.backend()),
+      multigrid_(particles.backend()),
+      cell_coords_(particles.backend()),
       vec_scratch_(particles.backend()),
       real_scratch_(particles.backend()),
       flag_scratch_(particles.backend()),
@@ -223,11 +225,7 @@ StepReport Solver<D>::step() {
 
   system_.assemble(p, nl, params_, constants_, dt);
   if (!params_.ppe_warm_start) detail::zero_pressure(b, p);
-  const ppe::SolveResult solve =
-      pcg_.solve(system_.matrix().view(), system_.rhs(), p.pressure,
-                 params_.preconditioner == Preconditioner::jacobi ? system_.inv_diag()
-                                                                  : exec::View<const Real>{},
-                 params_.ppe_tolerance, params_.ppe_max_iterations);
+  const ppe::SolveResult solve = solve_pressure(p);
   rep.ppe_iterations = solve.iterations;
   rep.ppe_residual = solve.relative_residual;
   rep.ppe_converged = solve.converged;
@@ -264,6 +262,29 @@ StepReport Solver<D>::step() {
   rep.max_speed = max_speed_;
   rep.kinetic_energy = Real(0.5) * constants_.particle_mass * speeds.sum2;
   return rep;
+}
+
+template <int D>
+ppe::SolveResult Solver<D>::solve_pressure(ParticleView<D> p) {
+  const ppe::CsrView a = system_.matrix().view();
+  if (params_.preconditioner == Preconditioner::multigrid) {
+    // Aggregates from the particles' cells; a grid that breaks the
+    // multigrid's contract (it cannot with cells >= re_laplacian) falls
+    // back to Jacobi for this step rather than stopping the run.
+    const CellGrid<D> g =
+        ppe::aggregation_grid(neighbors_.grid(), constants_.re_max, constants_.re_laplacian);
+    cell_coords_.resize(p.n);
+    ppe::cell_coordinates<D>(backend_, g, p.pos, cell_coords_.view());
+    int dims[3] = {1, 1, 1};
+    for (int d = 0; d < D; ++d) dims[d] = g.dims[d];
+    if (multigrid_.setup(a, cell_coords_.cview(), dims))
+      return pcg_.solve(a, system_.rhs(), p.pressure, multigrid_, params_.ppe_tolerance,
+                        params_.ppe_max_iterations);
+  }
+  return pcg_.solve(a, system_.rhs(), p.pressure,
+                    params_.preconditioner == Preconditioner::none ? exec::View<const Real>{}
+                                                                   : system_.inv_diag(),
+                    params_.ppe_tolerance, params_.ppe_max_iterations);
 }
 
 template <int D>

@@ -9,6 +9,8 @@
 #include "mps/core/particle_set.hpp"
 #include "mps/core/scheme_constants.hpp"
 #include "mps/neighbor/neighbor_search.hpp"
+#include "mps/ppe/aggregation_grid.hpp"
+#include "mps/ppe/multigrid.hpp"
 #include "mps/ppe/pcg.hpp"
 #include "mps/ppe/pressure_system.hpp"
 #include "mps/time/step_report.hpp"
@@ -64,6 +66,7 @@ class Solver {
 
  private:
   void check_state();
+  ppe::SolveResult solve_pressure(ParticleView<D> p);
   std::size_t remove_escaped();
 
   SolverParams params_;
@@ -73,6 +76,8 @@ class Solver {
   NeighborSearch<D> neighbors_;
   ppe::PressureSystem<D> system_;
   ppe::PcgSolver pcg_;
+  ppe::MultigridPreconditioner multigrid_;
+  exec::Buffer<ppe::CellCoord> cell_coords_;  ///< aggregation cells of the particles
   exec::Buffer<Vec<D>> vec_scratch_;
   exec::Buffer<Real> real_scratch_;
   exec::Buffer<std::uint8_t> flag_scratch_;

@@ -1,0 +1,88 @@
+#pragma once
+// Aggregation multigrid preconditioner for the PPE's CG, on exec primitives
+// (the same code runs on the host and on the GPU).
+//
+// Hierarchy (rebuilt every step, because the particles move):
+//   level 0     the assembled PPE matrix A, one row per particle;
+//   aggregates  the rows of one cell of an aggregation grid (cell size >= the
+//               Laplacian radius, aggregation_grid.hpp), then 2^d blocks of
+//               those cells on every further level;
+//   P           piecewise constant: P_iI = 1 if row i belongs to aggregate I;
+//   A_c         Galerkin, P^T A P: (A_c)_IJ = sum of a_ij, agg(i) = I, agg(j) = J.
+// Rows with no off-diagonal entry (the identity rows of Dirichlet and dummy
+// particles, isolated particles) join no aggregate: the smoother alone
+// treats them, and they cannot pollute the coarse diagonals.
+//
+// Because coupled rows lie in the same or adjacent cells, a coarse row has at
+// most 3^d entries, one per neighbouring cell: the Galerkin product is a
+// gather over each aggregate's members into 3^d slots, with no sort of the
+// nonzeros and no atomics (deterministic for a fixed thread count).
+//
+// The cycle is a symmetric V-cycle: s weighted-Jacobi sweeps from zero, the
+// coarse correction scaled by a constant factor (unsmoothed aggregation
+// underestimates the coarse-grid energy), and s sweeps of the same Jacobi
+// afterwards. Jacobi is symmetric and the scaling constant, so the cycle is
+// a fixed symmetric linear operator and plain CG stays valid. The coarsest
+// level (<= coarsest_rows rows) is solved exactly by a dense Cholesky
+// factorisation on the host: the only host work, a few hundred unknowns.
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "mps/exec/buffer.hpp"
+#include "mps/ppe/aggregation_grid.hpp"
+#include "mps/ppe/csr_matrix.hpp"
+#include "mps/ppe/dense_cholesky.hpp"
+
+namespace mps::ppe {
+
+struct MultigridOptions {
+  int sweeps = 1;  ///< Jacobi sweeps before and (as many) after the coarse correction
+  Real jacobi_weight = Real(2) / 3;  ///< omega (D^-1 A has its spectrum in (0, 2))
+  Real coarse_scaling = 1.0;         ///< factor on the coarse correction
+  std::size_t coarsest_rows = 256;   ///< stop coarsening at or below this many rows
+  std::size_t dense_limit = 2048;    ///< largest coarsest level solved by dense Cholesky
+  int max_levels = 20;
+};
+
+struct MultigridLevelInfo {
+  std::size_t rows = 0;
+  Offset nonzeros = 0;
+};
+
+class MultigridPreconditioner {
+ public:
+  explicit MultigridPreconditioner(exec::Backend b, MultigridOptions o = {});
+  ~MultigridPreconditioner();
+
+  /// Builds the hierarchy for a. coords[i] is row i's cell on a grid of
+  /// dims[0] x dims[1] x dims[2] cells with the contract of aggregation_grid:
+  /// coupled rows are at most one cell apart along each axis. Returns false
+  /// (and keeps no hierarchy) if a coupling breaks the contract.
+  bool setup(const CsrView& a, exec::View<const CellCoord> coords, const int dims[3]);
+
+  /// z = M^-1 r: one V-cycle from z = 0. r and z have a.rows entries.
+  void apply(exec::View<const Real> r, exec::View<Real> z);
+
+  bool ready() const { return ready_; }
+  const std::vector<MultigridLevelInfo>& levels() const { return info_; }
+  const MultigridOptions& options() const { return options_; }
+  /// Level l's matrix (l = 0: the one given to setup) and, for every level
+  /// but the coarsest, its row -> aggregate map (-1: no aggregate). For tests.
+  CsrView matrix(std::size_t l) const;
+  exec::View<const Index> aggregates(std::size_t l) const;
+
+  struct Level;
+
+ private:
+  void cycle(std::size_t l, exec::View<const Real> b, exec::View<Real> x);
+
+  exec::Backend backend_;
+  MultigridOptions options_;
+  std::vector<std::unique_ptr<Level>> levels_;  ///< kept between setups for their buffers
+  std::size_t used_ = 0;                        ///< levels of the current hierarchy
+  std::vector<MultigridLevelInfo> info_;
+  bool ready_ = false;
+};
+
+}  // namespace mps::ppe

@@ -1,0 +1,326 @@
+// The multigrid preconditioner of the PPE: Galerkin operators, a symmetric
+// positive definite V-cycle, the same solution as Jacobi-PCG and Eigen, far
+// fewer iterations than Jacobi, determinism, and the solver's use of it.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCore>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "../support/tank.hpp"
+#include "mps/neighbor/neighbor_search.hpp"
+#include "mps/operators/operators.hpp"
+#include "mps/ppe/aggregation_grid.hpp"
+#include "mps/ppe/multigrid.hpp"
+#include "mps/ppe/pcg.hpp"
+#include "mps/ppe/pressure_system.hpp"
+#include "mps/setup/particle_builder.hpp"
+#include "mps/time/solver.hpp"
+
+namespace mps {
+namespace {
+
+constexpr exec::Backend kHost = exec::Backend::host;
+
+/// An assembled PPE of water at rest in a tank, the particles jittered so
+/// that the source term is not trivial, and the aggregation cells.
+template <int D>
+struct Tank {
+  SolverParams s;
+  SchemeConstants c;
+  ParticleSet<D> p{kHost};
+  NeighborSearch<D> nb{kHost};
+  ppe::PressureSystem<D> sys{kHost};
+  exec::Buffer<ppe::CellCoord> coords{kHost};
+  int dims[3] = {1, 1, 1};
+  Real dt = 5e-4;
+
+  Tank(const Point3& water, const Point3& tank, Real l0) {
+    s.dimension = D;
+    s.particle_spacing = l0;
+    s.re_laplacian = D == 3 ? 2.1 : 3.1;  // the case schema's defaults
+    p = build_particles<D>(test::water_in_tank(water, tank), s);
+    c = make_scheme_constants(s);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-0.03, 0.03);
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.kind.data()[i] == kind_code(Kind::fluid))
+        for (int d = 0; d < D; ++d) p.pos.data()[i][d] += u(rng) * l0;
+    nb.update(p, c.re_max, true);
+    ParticleView<D> v = p.view();
+    ops::compute_pnd<D>(kHost, v, nb.list(), c.re_pnd, v.pnd);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      v.pnd_k[i] = v.pnd[i] * 0.999;
+      v.pnd_km1[i] = v.pnd[i] * 0.998;
+    }
+    ops::detect_free_surface<D>(kHost, v, nb.list(), s, c);
+    sys.assemble(v, nb.list(), s, c, dt);
+    const CellGrid<D> g = ppe::aggregation_grid(nb.grid(), c.re_max, c.re_laplacian);
+    coords.resize(p.size());
+    ppe::cell_coordinates<D>(kHost, g, p.pos.cview(), coords.view());
+    for (int d = 0; d < D; ++d) dims[d] = g.dims[d];
+  }
+
+  std::size_t rows() const { return sys.matrix().rows; }
+  ppe::CsrView a() const { return sys.matrix().view(); }
+};
+
+Tank<2> small_2d() {
+  return Tank<2>({0.3, 0.2, 0}, {0.3, 0.3, 0}, 0.01);
+}
+Tank<3> small_3d() {
+  return Tank<3>({0.1, 0.08, 0.06}, {0.12, 0.12, 0.06}, 0.01);
+}
+/// About 12,000 unknowns: big enough for four levels.
+Tank<3> mid_3d() {
+  return Tank<3>({0.2, 0.15, 0.1}, {0.3, 0.2, 0.1}, 0.005);
+}
+
+Eigen::SparseMatrix<double> to_eigen(const ppe::CsrView& m) {
+  std::vector<Eigen::Triplet<double>> t;
+  for (std::size_t i = 0; i < m.rows; ++i)
+    for (Offset k = m.row_ptr[i]; k < m.row_ptr[i + 1]; ++k)
+      t.emplace_back(static_cast<int>(i), m.col[k], m.val[k]);
+  Eigen::SparseMatrix<double> a(static_cast<int>(m.rows), static_cast<int>(m.rows));
+  a.setFromTriplets(t.begin(), t.end());
+  return a;
+}
+
+std::vector<double> random_vector(std::size_t n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  std::vector<double> v(n);
+  for (double& x : v) x = g(rng);
+  return v;
+}
+
+std::vector<double> apply_cycle(ppe::MultigridPreconditioner& mg, const std::vector<double>& r) {
+  exec::Buffer<Real> rb(kHost), zb(kHost, r.size());
+  exec::assign_from_host(rb, r);
+  mg.apply(rb.cview(), zb.view());
+  return exec::to_host_vector(zb);
+}
+
+double dot(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
+  return s;
+}
+
+TEST(Multigrid, CoarseOperatorsAreGalerkinProducts) {
+  Tank<3> t = small_3d();
+  ppe::MultigridOptions o;
+  o.coarsest_rows = 8;  // several levels even on this small tank
+  ppe::MultigridPreconditioner mg(kHost, o);
+  ASSERT_TRUE(mg.setup(t.a(), t.coords.cview(), t.dims));
+  ASSERT_GE(mg.levels().size(), 3u);
+  for (std::size_t l = 0; l + 1 < mg.levels().size(); ++l) {
+    const Eigen::SparseMatrix<double> a = to_eigen(mg.matrix(l));
+    const Eigen::SparseMatrix<double> ac = to_eigen(mg.matrix(l + 1));
+    const exec::View<const Index> agg = mg.aggregates(l);
+    std::vector<Eigen::Triplet<double>> pt;
+    for (std::size_t i = 0; i < agg.size(); ++i)
+      if (agg[i] >= 0) pt.emplace_back(static_cast<int>(i), agg[i], 1.0);
+    Eigen::SparseMatrix<double> p(a.rows(), ac.rows());
+    p.setFromTriplets(pt.begin(), pt.end());
+    const Eigen::SparseMatrix<double> galerkin = p.transpose() * a * p;
+    // Same sums in another order: round-off only.
+    EXPECT_LT((galerkin - ac).norm(), 1e-13 * ac.norm()) << "level " << l;
+    // Every aggregate is non-empty, and every coupled row is in one.
+    Eigen::VectorXd members = Eigen::VectorXd::Ones(a.rows()).transpose() * p;
+    EXPECT_GT(members.minCoeff(), 0.5) << "level " << l;
+    for (std::size_t i = 0; i < agg.size(); ++i) {
+      const bool coupled = mg.matrix(l).row_ptr[i + 1] - mg.matrix(l).row_ptr[i] > 1;
+      EXPECT_EQ(agg[i] >= 0, coupled) << "level " << l << " row " << i;
+    }
+  }
+}
+
+// (M^-1 x, y) = (x, M^-1 y) to round-off, and M^-1 is positive definite
+// (checked by a Cholesky factorisation of the dense M^-1, column by column
+// from unit vectors), with 3 and more levels and both coarsest solvers.
+TEST(Multigrid, VcycleIsSymmetricPositiveDefinite) {
+  Tank<2> t = small_2d();
+  const std::size_t n = t.rows();
+  for (const std::size_t dense_limit : {std::size_t(2048), std::size_t(0)}) {
+    for (const int sweeps : {1, 2}) {
+      ppe::MultigridOptions o;
+      o.coarsest_rows = 16;
+      o.dense_limit = dense_limit;
+      o.sweeps = sweeps;
+      o.coarse_scaling = 1.4;
+      ppe::MultigridPreconditioner mg(kHost, o);
+      ASSERT_TRUE(mg.setup(t.a(), t.coords.cview(), t.dims));
+      ASSERT_GE(mg.levels().size(), 3u);
+      for (unsigned seed = 1; seed <= 3; ++seed) {
+        const std::vector<double> x = random_vector(n, seed), y = random_vector(n, 100 + seed);
+        const std::vector<double> mx = apply_cycle(mg, x), my = apply_cycle(mg, y);
+        const double a = dot(mx, y), b = dot(x, my);
+        EXPECT_LT(std::fabs(a - b), 1e-12 * std::sqrt(dot(mx, mx) * dot(y, y)))
+            << "sweeps " << sweeps << " dense_limit " << dense_limit;
+        EXPECT_GT(dot(x, mx), 0);
+      }
+      Eigen::MatrixXd m(static_cast<int>(n), static_cast<int>(n));
+      std::vector<double> e(n, 0.0);
+      for (std::size_t j = 0; j < n; ++j) {
+        e[j] = 1;
+        const std::vector<double> col = apply_cycle(mg, e);
+        e[j] = 0;
+        for (std::size_t i = 0; i < n; ++i) m(static_cast<int>(i), static_cast<int>(j)) = col[i];
+      }
+      EXPECT_LT((m - m.transpose()).norm(), 1e-12 * m.norm());
+      const Eigen::MatrixXd sym = 0.5 * (m + m.transpose());
+      EXPECT_EQ(sym.llt().info(), Eigen::Success) << "M^-1 is not positive definite";
+    }
+  }
+}
+
+// Multigrid-PCG, Jacobi-PCG and Eigen's CG solve to ||r|| <= 1e-12 ||b||; as
+// in test_ppe, the condition number of the PPE (~1e4 on these tanks) bounds
+// the difference of the solutions by ~1e-8 of their size.
+template <int D>
+void expect_same_solution(Tank<D>& t) {
+  const std::size_t n = t.rows();
+  const Eigen::SparseMatrix<double> a = to_eigen(t.a());
+  Eigen::VectorXd b(static_cast<int>(n));
+  for (std::size_t i = 0; i < n; ++i) b[static_cast<int>(i)] = t.sys.rhs()[i];
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg;
+  cg.setTolerance(1e-12);
+  cg.setMaxIterations(10000);
+  cg.compute(a);
+  const Eigen::VectorXd ref = cg.solve(b);
+  ASSERT_EQ(cg.info(), Eigen::Success);
+
+  ppe::MultigridPreconditioner mg(kHost);
+  ASSERT_TRUE(mg.setup(t.a(), t.coords.cview(), t.dims));
+  ppe::PcgSolver pcg(kHost);
+  exec::Buffer<Real> x_mg(kHost, n), x_jacobi(kHost, n);
+  x_mg.fill_zero();
+  x_jacobi.fill_zero();
+  const auto r_mg = pcg.solve(t.a(), t.sys.rhs(), x_mg.view(), mg, 1e-12, 5000);
+  const auto r_j = pcg.solve(t.a(), t.sys.rhs(), x_jacobi.view(), t.sys.inv_diag(), 1e-12, 5000);
+  ASSERT_TRUE(r_mg.converged);
+  ASSERT_TRUE(r_j.converged);
+  double err_ref = 0, err_jacobi = 0, scale = 0;
+  Eigen::VectorXd xe(static_cast<int>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    err_ref = std::fmax(err_ref, std::fabs(x_mg.data()[i] - ref[static_cast<int>(i)]));
+    err_jacobi = std::fmax(err_jacobi, std::fabs(x_mg.data()[i] - x_jacobi.data()[i]));
+    scale = std::fmax(scale, std::fabs(ref[static_cast<int>(i)]));
+    xe[static_cast<int>(i)] = x_mg.data()[i];
+  }
+  EXPECT_GT(scale, 0);
+  EXPECT_LT(err_ref, 1e-7 * scale);
+  EXPECT_LT(err_jacobi, 1e-7 * scale);
+  EXPECT_LT((a * xe - b).norm(), 1e-10 * b.norm());  // the true residual, not the recurrence
+}
+
+TEST(Multigrid, PcgMatchesJacobiPcgAndEigen2d) {
+  Tank<2> t = small_2d();
+  expect_same_solution(t);
+}
+
+TEST(Multigrid, PcgMatchesJacobiPcgAndEigen3d) {
+  Tank<3> t = small_3d();
+  expect_same_solution(t);
+}
+
+// Jacobi-PCG needs at least this many times the multigrid-PCG iterations on
+// the mid-size tank (measured: see the test output).
+constexpr int kIterationFactor = 3;
+
+TEST(Multigrid, FarFewerIterationsThanJacobiOnMidSize3dTank) {
+  Tank<3> t = mid_3d();
+  const std::size_t n = t.rows();
+  ppe::MultigridPreconditioner mg(kHost);
+  ASSERT_TRUE(mg.setup(t.a(), t.coords.cview(), t.dims));
+  EXPECT_GE(mg.levels().size(), 3u);
+  ppe::PcgSolver pcg(kHost);
+  exec::Buffer<Real> x(kHost, n);
+  x.fill_zero();
+  const auto r_mg = pcg.solve(t.a(), t.sys.rhs(), x.view(), mg, 1e-8, 5000);
+  x.fill_zero();
+  const auto r_j = pcg.solve(t.a(), t.sys.rhs(), x.view(), t.sys.inv_diag(), 1e-8, 5000);
+  ASSERT_TRUE(r_mg.converged);
+  ASSERT_TRUE(r_j.converged);
+  RecordProperty("jacobi_iterations", r_j.iterations);
+  RecordProperty("multigrid_iterations", r_mg.iterations);
+  EXPECT_LE(kIterationFactor * r_mg.iterations, r_j.iterations)
+      << "multigrid " << r_mg.iterations << ", Jacobi " << r_j.iterations;
+}
+
+TEST(Multigrid, RepeatedSolvesAreBitIdentical) {
+  Tank<3> t = small_3d();
+  const std::size_t n = t.rows();
+  std::vector<Real> first;
+  for (int run = 0; run < 2; ++run) {
+    ppe::MultigridPreconditioner mg(kHost);
+    ASSERT_TRUE(mg.setup(t.a(), t.coords.cview(), t.dims));
+    ppe::PcgSolver pcg(kHost);
+    exec::Buffer<Real> x(kHost, n);
+    x.fill_zero();
+    ASSERT_TRUE(pcg.solve(t.a(), t.sys.rhs(), x.view(), mg, 1e-10, 5000).converged);
+    const std::vector<Real> v = exec::to_host_vector(x);
+    if (run == 0)
+      first = v;
+    else
+      for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(first[i], v[i]) << "row " << i;
+  }
+}
+
+TEST(Multigrid, RefusesCellsThatBreakTheAdjacencyContract) {
+  Tank<2> t = small_2d();
+  // Every row in its own cell along x, far apart: coupled rows are no
+  // longer in adjacent cells.
+  std::vector<ppe::CellCoord> far(t.rows());
+  for (std::size_t i = 0; i < far.size(); ++i)
+    far[i] = ppe::CellCoord{{3 * static_cast<int>(i), 0, 0}};
+  exec::Buffer<ppe::CellCoord> coords(kHost);
+  exec::assign_from_host(coords, far);
+  const int dims[3] = {3 * static_cast<int>(far.size()), 1, 1};
+  ppe::MultigridPreconditioner mg(kHost);
+  EXPECT_FALSE(mg.setup(t.a(), coords.cview(), dims));
+  EXPECT_FALSE(mg.ready());
+}
+
+// The solver with ppe.preconditioner = multigrid: the same steps as with
+// Jacobi, to the PPE tolerance.
+TEST(Multigrid, SolverStepsMatchJacobi) {
+  SolverParams s;
+  s.dimension = 2;
+  s.particle_spacing = 0.01;
+  const Geometry g = test::water_in_tank({0.2, 0.2, 0}, {0.4, 0.3, 0});
+  std::vector<std::vector<Real>> pressure;
+  for (const Preconditioner pc : {Preconditioner::jacobi, Preconditioner::multigrid}) {
+    s.preconditioner = pc;
+    ParticleSet<2> p = build_particles<2>(g, s);
+    Solver<2> solver(s, p, 0.0, 0);
+    solver.initialize(true);
+    for (int k = 0; k < 5; ++k) {
+      const StepReport r = solver.step();
+      ASSERT_TRUE(r.ppe_converged);
+      ASSERT_GT(r.ppe_iterations, 0);
+    }
+    // Back to the original particle order, by id.
+    std::vector<Real> by_id(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i)
+      by_id[static_cast<std::size_t>(p.id.data()[i])] = p.pressure.data()[i];
+    pressure.push_back(by_id);
+  }
+  ASSERT_EQ(pressure[0].size(), pressure[1].size());
+  double err = 0, scale = 0;
+  for (std::size_t i = 0; i < pressure[0].size(); ++i) {
+    err = std::fmax(err, std::fabs(pressure[0][i] - pressure[1][i]));
+    scale = std::fmax(scale, std::fabs(pressure[0][i]));
+  }
+  EXPECT_GT(scale, 0);
+  // Five steps, each solved to 1e-8 (the default tolerance), the positions
+  // feeding back into the next matrix: differences of order 1e-6 at most.
+  EXPECT_LT(err, 1e-5 * scale);
+}
+
+}  // namespace
+}  // namespace mps
