@@ -5,6 +5,8 @@
 //   - PPE iterations per step and ns per particle per CG iteration,
 //   - the time of each kernel label per step (exec::Timers),
 //   - particle-steps per second,
+//   - the PPE's setup (assembly, multigrid hierarchy) and solve time per step,
+//     with the preconditioner of the case or of --preconditioner,
 // and, on the matrix assembled at the end, the achieved bandwidth of
 // ppe::spmv against a STREAM-like copy measured in the same process on the
 // same backend. See docs/performance.md for the byte model.
@@ -29,6 +31,8 @@
 #include "mps/exec/timers.hpp"
 #include "mps/io/case_reader.hpp"
 #include "mps/neighbor/neighbor_search.hpp"
+#include "mps/ppe/aggregation_grid.hpp"
+#include "mps/ppe/multigrid.hpp"
 #include "mps/ppe/pcg.hpp"
 #include "mps/ppe/pressure_system.hpp"
 #include "mps/setup/particle_builder.hpp"
@@ -56,6 +60,9 @@ struct Options {
   double copy_mib = 0;  // 0: clamp(4 x LLC, 256 MiB, 1 GiB) per array
   bool large = false;
   bool gpu_sizes = false;  ///< 3D at about 0.2 M, 1 M and 4 M particles (issue 5)
+  bool mg_sizes = false;   ///< 3D at about 0.05 M, 0.2 M and 1 M particles (issue 8)
+  /// Preconditioners to run each configuration with ("case": the case file's).
+  std::vector<std::string> preconditioners{"case"};
   std::string filter;
   std::string json_file;
   std::string cases_dir = std::string(MPS_SOURCE_DIR) + "/cases";
@@ -68,7 +75,11 @@ struct Config {
   int a_over_l0;
 };
 
-std::vector<Config> configurations(bool large, bool gpu_sizes) {
+std::vector<Config> configurations(bool large, bool gpu_sizes, bool mg_sizes) {
+  if (mg_sizes)  // walls and dummies included: 0.05 M, 0.20 M and 1.0 M particles
+    return {{"dam_break_3d_a17", "dam_break_3d.toml", 3, 17},
+            {"dam_break_3d_a32", "dam_break_3d.toml", 3, 32},
+            {"dam_break_3d_a63", "dam_break_3d.toml", 3, 63}};
   if (gpu_sizes)  // walls and dummies included: 0.20 M, 1.0 M and 4.0 M particles
     return {{"dam_break_3d_a32", "dam_break_3d.toml", 3, 32},
             {"dam_break_3d_a63", "dam_break_3d.toml", 3, 63},
@@ -91,6 +102,7 @@ std::vector<Config> configurations(bool large, bool gpu_sizes) {
   std::fprintf(stderr,
                "usage: mps_bench [--backend host|cuda] [--threads N] [--steps M]\n"
                "                 [--case-filter TEXT] [--json FILE] [--large] [--gpu-sizes]\n"
+               "                 [--mg-sizes] [--preconditioner case|none|jacobi|multigrid|both]\n"
                "                 [--warmup-time T | --warmup-steps K] [--spmv-repeats R]\n"
                "                 [--copy-mib MIB] [--copy-repeats R] [--cases DIR]\n");
   std::exit(2);
@@ -139,6 +151,16 @@ Options parse(int argc, char** argv) {
       o.large = true;
     } else if (a == "--gpu-sizes") {
       o.gpu_sizes = true;
+    } else if (a == "--mg-sizes") {
+      o.mg_sizes = true;
+    } else if (a == "--preconditioner") {
+      const std::string v = value(i);
+      if (v == "both")
+        o.preconditioners = {"jacobi", "multigrid"};
+      else if (v == "case" || v == "none" || v == "jacobi" || v == "multigrid")
+        o.preconditioners = {v};
+      else
+        usage(("unknown preconditioner '" + v + "'").c_str());
     } else if (a == "--help" || a == "-h") {
       usage(nullptr);
     } else {
@@ -167,6 +189,7 @@ SpmvBytes spmv_bytes(double nonzeros_per_row) {
 
 struct Result {
   Config config;
+  std::string preconditioner;  // as the case resolved it
   bool ok = false;
   std::string error;
   std::array<std::size_t, 3> kinds{};
@@ -180,7 +203,12 @@ struct Result {
   double ppe_iterations_per_step = 0;
   int ppe_unconverged_steps = 0;
   double ns_per_particle_per_cg_iteration = 0;
-  double pcg_seconds_per_step = 0;
+  double pcg_seconds_per_step = 0;       // the solve, preconditioner applications included
+  double assembly_seconds_per_step = 0;  // ppe_count + ppe_scan + ppe_fill
+  double mg_setup_seconds_per_step =
+      0;  // mg_setup_*: aggregation cells, hierarchy, coarsest factor
+  // Multigrid hierarchy of the last state (rows and nonzeros per level).
+  std::vector<ppe::MultigridLevelInfo> mg_levels;
   double seconds_per_step = 0;
   double particle_steps_per_second = 0;
   double untimed_seconds_per_step = 0;
@@ -235,12 +263,17 @@ void run_case(const Options& o, const Case& c, Result& res) {
   res.particles = particle_steps / o.steps;
   res.mean_dt = dt_sum / o.steps;
   res.ppe_iterations_per_step = iterations / o.steps;
-  double pcg = 0, timed = 0;
+  double pcg = 0, timed = 0, assembly = 0, mg_setup = 0;
   for (const exec::TimerEntry& e : res.kernels) {
     timed += e.seconds;
     if (e.label.rfind("pcg_", 0) == 0) pcg += e.seconds;
+    if (e.label == "ppe_count" || e.label == "ppe_scan" || e.label == "ppe_fill")
+      assembly += e.seconds;
+    if (e.label.rfind("mg_setup_", 0) == 0) mg_setup += e.seconds;
   }
   res.pcg_seconds_per_step = pcg / o.steps;
+  res.assembly_seconds_per_step = assembly / o.steps;
+  res.mg_setup_seconds_per_step = mg_setup / o.steps;
   res.ns_per_particle_per_cg_iteration = iteration_rows > 0 ? pcg / iteration_rows * 1e9 : 0;
   res.seconds_per_step = wall / o.steps;
   res.untimed_seconds_per_step = std::max(0.0, wall - timed) / o.steps;
@@ -253,6 +286,16 @@ void run_case(const Options& o, const Case& c, Result& res) {
   ppe::PressureSystem<D> system(b);
   system.assemble(particles.view(), search.list(), c.solver, solver.constants(), solver.next_dt());
   const ppe::CsrView a = system.matrix().view();
+  if (c.solver.preconditioner == Preconditioner::multigrid) {
+    const CellGrid<D> g = ppe::aggregation_grid(search.grid(), solver.constants().re_max,
+                                                solver.constants().re_laplacian);
+    exec::Buffer<ppe::CellCoord> cells(b, a.rows);
+    ppe::cell_coordinates<D>(b, g, particles.pos.cview(), cells.view());
+    int dims[3] = {1, 1, 1};
+    for (int d = 0; d < D; ++d) dims[d] = g.dims[d];
+    ppe::MultigridPreconditioner mg(b);
+    if (mg.setup(a, cells.cview(), dims)) res.mg_levels = mg.levels();
+  }
   res.rows = a.rows;
   res.nonzeros = static_cast<long long>(system.matrix().nonzeros());
   res.nonzeros_per_row = a.rows > 0 ? double(res.nonzeros) / double(a.rows) : 0;
@@ -298,6 +341,7 @@ nlohmann::json to_json(const Result& r, const Options& o, const exec::CopyBandwi
   j["case_file"] = r.config.file;
   j["dimension"] = r.config.dimension;
   j["a_over_l0"] = r.config.a_over_l0;
+  j["preconditioner"] = r.preconditioner;
   j["particle_spacing"] = r.particle_spacing;
   j["backend"] = exec::to_string(o.backend);
   j["threads"] = exec::host_threads();
@@ -322,6 +366,13 @@ nlohmann::json to_json(const Result& r, const Options& o, const exec::CopyBandwi
   j["ppe_unconverged_steps"] = r.ppe_unconverged_steps;
   j["ns_per_particle_per_cg_iteration"] = r.ns_per_particle_per_cg_iteration;
   j["pcg_seconds_per_step"] = r.pcg_seconds_per_step;
+  j["ppe_assembly_seconds_per_step"] = r.assembly_seconds_per_step;
+  j["mg_setup_seconds_per_step"] = r.mg_setup_seconds_per_step;
+  j["ppe_setup_seconds_per_step"] = r.assembly_seconds_per_step + r.mg_setup_seconds_per_step;
+  nlohmann::json levels = nlohmann::json::array();
+  for (const ppe::MultigridLevelInfo& l : r.mg_levels)
+    levels.push_back({{"rows", l.rows}, {"nonzeros", l.nonzeros}});
+  j["mg_levels"] = levels;
   j["seconds_per_step"] = r.seconds_per_step;
   j["untimed_seconds_per_step"] = r.untimed_seconds_per_step;
   j["particle_steps_per_second"] = r.particle_steps_per_second;
@@ -357,9 +408,10 @@ void print_result(const Result& r, const exec::CopyBandwidth& copy) {
     std::printf("%-18s  FAILED: %s\n", r.config.name.c_str(), r.error.c_str());
     return;
   }
-  std::printf("%-18s %9.0f %8.1f %9.2f %9.2f %9.2f %7.1f%% %7.2f %10.3f %9.3g\n",
-              r.config.name.c_str(), r.particles, r.ppe_iterations_per_step,
-              r.ns_per_particle_per_cg_iteration, r.spmv_bandwidth_gbs, r.spmv_best_bandwidth_gbs,
+  std::printf("%-18s %-9s %9.0f %8.1f %9.2f %9.2f %9.2f %7.1f%% %7.2f %10.3f %9.3g\n",
+              r.config.name.c_str(), r.preconditioner.c_str(), r.particles,
+              r.ppe_iterations_per_step, r.ns_per_particle_per_cg_iteration, r.spmv_bandwidth_gbs,
+              r.spmv_best_bandwidth_gbs,
               copy.best_gbs > 0 ? 100.0 * r.spmv_best_bandwidth_gbs / copy.best_gbs : 0.0,
               r.nonzeros_per_row, 1e3 * r.seconds_per_step, r.particle_steps_per_second);
   std::fflush(stdout);
@@ -367,9 +419,21 @@ void print_result(const Result& r, const exec::CopyBandwidth& copy) {
 
 void print_kernels(const Result& r) {
   if (!r.ok) return;
-  std::printf("\n%s: %d steps (t = %.4f .. %.4f s, mean dt %.3g s), %.1f ms/step\n",
-              r.config.name.c_str(), r.steps, r.measure_start_time, r.measure_end_time, r.mean_dt,
-              1e3 * r.seconds_per_step);
+  std::printf("\n%s, %s: %d steps (t = %.4f .. %.4f s, mean dt %.3g s), %.1f ms/step\n",
+              r.config.name.c_str(), r.preconditioner.c_str(), r.steps, r.measure_start_time,
+              r.measure_end_time, r.mean_dt, 1e3 * r.seconds_per_step);
+  std::printf(
+      "  PPE per step: %.1f CG it, setup %.3f ms (assembly %.3f + multigrid %.3f), "
+      "solve %.3f ms\n",
+      r.ppe_iterations_per_step, 1e3 * (r.assembly_seconds_per_step + r.mg_setup_seconds_per_step),
+      1e3 * r.assembly_seconds_per_step, 1e3 * r.mg_setup_seconds_per_step,
+      1e3 * r.pcg_seconds_per_step);
+  if (!r.mg_levels.empty()) {
+    std::printf("  multigrid levels (rows/nonzeros):");
+    for (const ppe::MultigridLevelInfo& l : r.mg_levels)
+      std::printf(" %zu/%lld", l.rows, static_cast<long long>(l.nonzeros));
+    std::printf("\n");
+  }
   std::printf("  %-26s %10s %7s %9s\n", "label", "ms/step", "share", "calls/st");
   double pcg = 0;
   for (const exec::TimerEntry& e : r.kernels) {
@@ -396,7 +460,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::vector<Config> configs;
-  for (const Config& c : configurations(o.large, o.gpu_sizes))
+  for (const Config& c : configurations(o.large, o.gpu_sizes, o.mg_sizes))
     if (o.filter.empty() || c.name.find(o.filter) != std::string::npos) configs.push_back(c);
   if (configs.empty()) usage(("no configuration matches '" + o.filter + "'").c_str());
 
@@ -419,32 +483,40 @@ int main(int argc, char** argv) {
       double(llc) / (1 << 20));
   std::printf("steps measured: %d after warm-up to t = %g s%s\n\n", o.steps, o.warmup_time,
               o.warmup_steps >= 0 ? " (overridden by --warmup-steps)" : "");
-  std::printf("%-18s %9s %8s %9s %9s %9s %8s %7s %10s %9s\n", "case", "particles", "it/step",
-              "ns/(p*it)", "SpMV GB/s", "SpMV best", "of copy", "nnz/row", "ms/step", "p-steps/s");
+  std::printf("%-18s %-9s %9s %8s %9s %9s %9s %8s %7s %10s %9s\n", "case", "precond", "particles",
+              "it/step", "ns/(p*it)", "SpMV GB/s", "SpMV best", "of copy", "nnz/row", "ms/step",
+              "p-steps/s");
 
   std::vector<Result> results;
-  for (const Config& cfg : configs) {
-    Result r;
-    r.config = cfg;
-    r.particle_spacing = kColumnWidth / cfg.a_over_l0;
-    try {
-      const Case c = read_case(o.cases_dir + "/" + cfg.file,
-                               {"simulation.particle_spacing=" + spacing_text(r.particle_spacing)});
-      if (c.solver.dimension != cfg.dimension)
-        throw std::runtime_error(cfg.file + " is not a " + std::to_string(cfg.dimension) +
-                                 "D case");
-      r.re_laplacian = c.solver.re_laplacian;
-      if (cfg.dimension == 2)
-        run_case<2>(o, c, r);
-      else
-        run_case<3>(o, c, r);
-    } catch (const std::exception& e) {
-      r.ok = false;
-      r.error = e.what();
+  for (const Config& cfg : configs)
+    for (const std::string& precond : o.preconditioners) {
+      Result r;
+      r.config = cfg;
+      r.particle_spacing = kColumnWidth / cfg.a_over_l0;
+      try {
+        std::vector<std::string> overrides{"simulation.particle_spacing=" +
+                                           spacing_text(r.particle_spacing)};
+        if (precond != "case") overrides.push_back("ppe.preconditioner=" + precond);
+        const Case c = read_case(o.cases_dir + "/" + cfg.file, overrides);
+        r.preconditioner = precond != "case"                                      ? precond
+                           : c.solver.preconditioner == Preconditioner::multigrid ? "multigrid"
+                           : c.solver.preconditioner == Preconditioner::jacobi    ? "jacobi"
+                                                                                  : "none";
+        if (c.solver.dimension != cfg.dimension)
+          throw std::runtime_error(cfg.file + " is not a " + std::to_string(cfg.dimension) +
+                                   "D case");
+        r.re_laplacian = c.solver.re_laplacian;
+        if (cfg.dimension == 2)
+          run_case<2>(o, c, r);
+        else
+          run_case<3>(o, c, r);
+      } catch (const std::exception& e) {
+        r.ok = false;
+        r.error = e.what();
+      }
+      print_result(r, copy);
+      results.push_back(std::move(r));
     }
-    print_result(r, copy);
-    results.push_back(std::move(r));
-  }
   for (const Result& r : results) print_kernels(r);
 
   if (!o.json_file.empty()) {

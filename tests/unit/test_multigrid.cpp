@@ -141,17 +141,18 @@ TEST(Multigrid, CoarseOperatorsAreGalerkinProducts) {
 
 // (M^-1 x, y) = (x, M^-1 y) to round-off, and M^-1 is positive definite
 // (checked by a Cholesky factorisation of the dense M^-1, column by column
-// from unit vectors), with 3 and more levels and both coarsest solvers.
+// from unit vectors), with 3 and more levels, V- and W-cycles and both
+// coarsest solvers.
 TEST(Multigrid, VcycleIsSymmetricPositiveDefinite) {
   Tank<2> t = small_2d();
   const std::size_t n = t.rows();
   for (const std::size_t dense_limit : {std::size_t(2048), std::size_t(0)}) {
     for (const int sweeps : {1, 2}) {
-      ppe::MultigridOptions o;
+      ppe::MultigridOptions o;  // the defaults but for the level count, sweeps and coarsest
       o.coarsest_rows = 16;
       o.dense_limit = dense_limit;
       o.sweeps = sweeps;
-      o.coarse_scaling = 1.4;
+      o.coarse_cycles = sweeps;  // V-cycle once, W-cycle once
       ppe::MultigridPreconditioner mg(kHost, o);
       ASSERT_TRUE(mg.setup(t.a(), t.coords.cview(), t.dims));
       ASSERT_GE(mg.levels().size(), 3u);
@@ -229,8 +230,9 @@ TEST(Multigrid, PcgMatchesJacobiPcgAndEigen3d) {
 }
 
 // Jacobi-PCG needs at least this many times the multigrid-PCG iterations on
-// the mid-size tank (measured: see the test output).
-constexpr int kIterationFactor = 3;
+// the mid-size tank. Measured 140 against 15 (9.3x) with the default W-cycle;
+// the plain V-cycle without scaling gives 26 (5.4x) and fails.
+constexpr int kIterationFactor = 6;
 
 TEST(Multigrid, FarFewerIterationsThanJacobiOnMidSize3dTank) {
   Tank<3> t = mid_3d();

@@ -54,6 +54,7 @@ struct MultigridPreconditioner::Level {
   // Cycle arrays: this level's right-hand side and result (levels >= 1;
   // level 0 uses the caller's), and the work of its own cycle.
   exec::Buffer<Real> rhs, solution, work1, work2, res;
+  exec::Buffer<Real> extra_rhs, extra_x;  ///< W-cycle: the further cycles' rhs and result
 
   // Coarsest level.
   bool coarsest = false;
@@ -329,6 +330,12 @@ void residual(exec::Backend b, const CsrView& a, exec::View<const Real> rhs,
       MPS_LAMBDA(std::size_t i) { res[i] = rhs[i] - row_times(m, i, x.data()); });
 }
 
+/// y += x.
+void add(exec::Backend b, exec::View<const Real> x, exec::View<Real> y) {
+  exec::parallel_for(
+      b, "pcg_mg_add", x.size(), MPS_LAMBDA(std::size_t i) { y[i] += x[i]; });
+}
+
 /// b_c[I] = sum of res over the members of aggregate I (P^T res), in member order.
 void restrict_residual(exec::Backend b, const MultigridPreconditioner::Level& L,
                        exec::View<const Real> res, exec::View<Real> coarse_rhs) {
@@ -493,6 +500,17 @@ void MultigridPreconditioner::cycle(std::size_t l, exec::View<const Real> rhs,
   // The coarse cycle's result goes to a buffer that cycle does not work in.
   const exec::View<Real> coarse_x = C.solution.view();
   cycle(l + 1, C.rhs.cview(), coarse_x);
+  if (options_.coarse_cycles > 1 && !C.coarsest) {
+    // W-cycle: further coarse cycles on the coarse residual (a polynomial
+    // in the coarse cycle, symmetric like it).
+    C.extra_rhs.resize(C.a.rows);
+    C.extra_x.resize(C.a.rows);
+    for (int k = 1; k < options_.coarse_cycles; ++k) {
+      mg_detail::residual(b, C.a, C.rhs.cview(), coarse_x, C.extra_rhs.view());
+      cycle(l + 1, C.extra_rhs.cview(), C.extra_x.view());
+      mg_detail::add(b, C.extra_x.cview(), coarse_x);
+    }
+  }
   if (sweeps == 1) {
     mg_detail::correct_and_smooth(b, L.a, dinv, L.agg.cview(), w, options_.coarse_scaling, coarse_x,
                                   x, res, out);

@@ -18,11 +18,13 @@
 // gather over each aggregate's members into 3^d slots, with no sort of the
 // nonzeros and no atomics (deterministic for a fixed thread count).
 //
-// The cycle is a symmetric V-cycle: s weighted-Jacobi sweeps from zero, the
-// coarse correction scaled by a constant factor (unsmoothed aggregation
+// The cycle is symmetric: s weighted-Jacobi sweeps from zero, the coarse
+// correction scaled by a constant factor (unsmoothed aggregation
 // underestimates the coarse-grid energy), and s sweeps of the same Jacobi
-// afterwards. Jacobi is symmetric and the scaling constant, so the cycle is
-// a fixed symmetric linear operator and plain CG stays valid. The coarsest
+// afterwards; on coarse levels the cycle is applied twice (W-cycle) by
+// default. Jacobi is symmetric, the scaling constant and the repeated cycle
+// a polynomial in the single one, so the preconditioner is a fixed
+// symmetric positive definite linear operator and plain CG stays valid. The coarsest
 // level (<= coarsest_rows rows) is solved exactly by a dense Cholesky
 // factorisation on the host: the only host work, a few hundred unknowns.
 #include <cstddef>
@@ -37,11 +39,22 @@
 namespace mps::ppe {
 
 struct MultigridOptions {
-  int sweeps = 1;  ///< Jacobi sweeps before and (as many) after the coarse correction
-  Real jacobi_weight = Real(2) / 3;  ///< omega (D^-1 A has its spectrum in (0, 2))
-  Real coarse_scaling = 1.0;         ///< factor on the coarse correction
-  std::size_t coarsest_rows = 256;   ///< stop coarsening at or below this many rows
-  std::size_t dense_limit = 2048;    ///< largest coarsest level solved by dense Cholesky
+  /// Jacobi sweeps before and (as many) after the coarse correction.
+  int sweeps = 1;
+  /// omega of the Jacobi smoother; D^-1 A has its spectrum in (0, 2), so
+  /// omega < 1 keeps the smoother convergent (0.9 measured best, 0.67 .. 1).
+  Real jacobi_weight = 0.9;
+  /// Factor on the coarse correction: piecewise-constant P underestimates
+  /// the coarse energy; 1.4 saves 20-35 % of the iterations against 1.0.
+  /// Any alpha > 0 keeps the V-cycle positive definite, alpha < 2 the
+  /// W-cycle (see docs/performance.md).
+  Real coarse_scaling = 1.4;
+  /// Cycles on each coarse level: 1 V-cycle, 2 W-cycle. The W-cycle keeps
+  /// the CG iterations flat in N (the V-cycle's grow with the level count)
+  /// and costs about one more fine-level SpMV in 3D (coarsening by 8).
+  int coarse_cycles = 2;
+  std::size_t coarsest_rows = 256;  ///< stop coarsening at or below this many rows
+  std::size_t dense_limit = 2048;   ///< largest coarsest level solved by dense Cholesky
   int max_levels = 20;
 };
 
