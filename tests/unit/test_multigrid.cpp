@@ -38,7 +38,9 @@ struct Tank {
   int dims[3] = {1, 1, 1};
   Real dt = 5e-4;
 
-  Tank(const Point3& water, const Point3& tank, Real l0) {
+  /// search_factor > 1 searches neighbours beyond the largest radius, as
+  /// surface tension does (3.2 l0 against re_laplacian = 2.1 l0 in 3D).
+  Tank(const Point3& water, const Point3& tank, Real l0, Real search_factor = 1) {
     s.dimension = D;
     s.particle_spacing = l0;
     s.re_laplacian = D == 3 ? 2.1 : 3.1;  // the case schema's defaults
@@ -49,7 +51,7 @@ struct Tank {
     for (std::size_t i = 0; i < p.size(); ++i)
       if (p.kind.data()[i] == kind_code(Kind::fluid))
         for (int d = 0; d < D; ++d) p.pos.data()[i][d] += u(rng) * l0;
-    nb.update(p, c.re_max, true);
+    nb.update(p, c.re_max * search_factor, true);
     ParticleView<D> v = p.view();
     ops::compute_pnd<D>(kHost, v, nb.list(), c.re_pnd, v.pnd);
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -58,7 +60,8 @@ struct Tank {
     }
     ops::detect_free_surface<D>(kHost, v, nb.list(), s, c);
     sys.assemble(v, nb.list(), s, c, dt);
-    const CellGrid<D> g = ppe::aggregation_grid(nb.grid(), c.re_max, c.re_laplacian);
+    const CellGrid<D> g =
+        ppe::aggregation_grid(nb.grid(), c.re_max * search_factor, c.re_laplacian);
     coords.resize(p.size());
     ppe::cell_coordinates<D>(kHost, g, p.pos.cview(), coords.view());
     for (int d = 0; d < D; ++d) dims[d] = g.dims[d];
@@ -226,6 +229,17 @@ TEST(Multigrid, PcgMatchesJacobiPcgAndEigen2d) {
 
 TEST(Multigrid, PcgMatchesJacobiPcgAndEigen3d) {
   Tank<3> t = small_3d();
+  expect_same_solution(t);
+}
+
+// A search radius above the Laplacian's: the aggregation cells are rescaled
+// to the Laplacian radius (not left at the coarser search cells), and the
+// adjacency contract still holds.
+TEST(Multigrid, SearchGridRescaledToTheLaplacianRadius) {
+  Tank<3> t({0.1, 0.08, 0.06}, {0.12, 0.12, 0.06}, 0.01, 1.6);
+  const CellGrid<3> g = ppe::aggregation_grid(t.nb.grid(), t.c.re_max * 1.6, t.c.re_laplacian);
+  EXPECT_GE(g.h, t.c.re_laplacian);
+  EXPECT_LT(g.h, 1.01 * t.nb.grid().h / 1.6);
   expect_same_solution(t);
 }
 
