@@ -4,6 +4,7 @@
 // measured from it. Host backend only.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <vector>
 
@@ -24,6 +25,16 @@ struct DropSetup {
   SourceTerm source = SourceTerm::kondo_koshizuka2011;
   Real end_time = 0.5;
   Real average_from = 0.25;  ///< time-average pressures over [average_from, end_time]
+  /// A flat reference instead of the drop: a free slab (fluid box centred on
+  /// the origin) of these full widths, thickness along y; 0: the drop.
+  Point3 slab{0, 0, 0};
+  Real slab_margin = 5e-3;  ///< slab core: |y| < thickness/2 - margin, |x|, |z| < width/4
+  double jitter = 0;        ///< initial fluid positions += U(-jitter, jitter) l0 per axis
+  std::uint64_t seed = 1;   ///< of the jitter
+  Real capillary_number = 0.5;
+  /// Multiplies C (i.e. sigma in the force) with the time step unchanged: 0.5
+  /// is the factor-1 convention of C (mps-formulas.md section 3.2).
+  double c_scale = 1;
   bool verbose = false;
   /// Applied to the solver parameters last (exploration hook; empty in tests).
   void (*tweak)(SolverParams&) = nullptr;
@@ -35,7 +46,10 @@ inline SolverParams drop_solver_params(const DropSetup& d) {
   s.particle_spacing = d.l0;
   s.density = d.density;
   s.kinematic_viscosity = d.nu;
-  s.surface_tension = d.sigma;
+  // sigma enters only C and the capillary dt limit (proportional to
+  // sigma^-1/2): scaling the capillary number by sqrt(c_scale) keeps dt.
+  s.surface_tension = static_cast<Real>(d.sigma * d.c_scale);
+  s.capillary_number = static_cast<Real>(d.capillary_number * std::sqrt(d.c_scale));
   s.surface_tension_model = SurfaceTensionModel::kondo2007;
   s.gravity = {0, 0, 0};
   s.source_term = d.source;
@@ -47,13 +61,50 @@ inline SolverParams drop_solver_params(const DropSetup& d) {
   return s;
 }
 
+inline bool is_slab(const DropSetup& d) {
+  return d.slab[0] > 0;
+}
+
 inline Geometry drop_geometry(const DropSetup& d) {
   Geometry g;
+  if (is_slab(d)) {
+    FluidBox b;
+    for (int k = 0; k < 3; ++k) {
+      b.min[k] = -d.slab[k] / 2;
+      b.max[k] = d.slab[k] / 2;
+    }
+    g.fluid_boxes.push_back(b);
+    return g;
+  }
   FluidSphere sp;
   sp.radius = d.radius;
   sp.semi_axes = d.semi_axes;
   g.fluid_spheres.push_back(sp);
   return g;
+}
+
+/// Moves every fluid particle by U(-a, a) l0 per axis, a = amplitude, from a
+/// splitmix64 stream of seed (the same numbers on every platform).
+template <int D>
+void jitter_fluid(ParticleSet<D>& ps, double amplitude, double l0, std::uint64_t seed) {
+  if (amplitude <= 0) return;
+  std::uint64_t state = seed;
+  auto next = [&state]() {
+    state += 0x9E3779B97F4A7C15ull;
+    std::uint64_t z = state;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  };
+  Vec<D>* x = ps.pos.data();
+  const std::uint8_t* kind = ps.kind.data();
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (kind[i] != kind_code(Kind::fluid)) continue;
+    for (int d = 0; d < D; ++d) {
+      const double u = static_cast<double>(next() >> 11) * 0x1.0p-53;  // [0, 1)
+      x[i][d] += static_cast<Real>((2 * u - 1) * amplitude * l0);
+    }
+  }
 }
 
 /// Radius of the circle/sphere with the drop's volume, N l0^d.
@@ -64,8 +115,8 @@ inline double volume_radius(int dim, std::size_t n, double l0) {
 /// One sample per step of a drop run.
 struct DropSample {
   double t = 0;
-  double p_inner = 0;            ///< mean p of fluid particles with |x - c| < R/2
-  double p_interior = 0;         ///< mean p of particles not on the free surface
+  double p_inner = 0;     ///< mean p of fluid particles with |x - c| < R/2 (slab: in its core)
+  double p_interior = 0;  ///< mean p of particles not on the free surface
   double extent[3] = {0, 0, 0};  ///< max - min of fluid positions per axis
   double rms[3] = {0, 0, 0};     ///< sqrt(<(x_d - c_d)^2>) over fluid particles
   double kinetic = 0;
@@ -83,8 +134,11 @@ struct DropResult {
   std::vector<DropSample> samples;
 };
 
+/// slab (full widths, thickness along y) and margin: the core region of
+/// DropSetup::slab instead of r < radius / 2.
 template <int D>
-DropSample sample_drop(ParticleSet<D>& ps, double radius, double t, double kinetic) {
+DropSample sample_drop(ParticleSet<D>& ps, double radius, double t, double kinetic,
+                       const Point3* slab = nullptr, double margin = 0) {
   DropSample s;
   s.t = t;
   s.kinetic = kinetic;
@@ -110,7 +164,13 @@ DropSample sample_drop(ParticleSet<D>& ps, double radius, double t, double kinet
     double r2 = 0;
     for (int d = 0; d < D; ++d) r2 += (x[i][d] - c[d]) * (x[i][d] - c[d]);
     const double r = std::sqrt(r2);
-    if (r < 0.5 * radius) {
+    bool inner = r < 0.5 * radius;
+    if (slab) {
+      inner = std::fabs(x[i][1] - c[1]) < (*slab)[1] / 2 - margin;
+      for (int d = 0; d < D; ++d)
+        if (d != 1) inner = inner && std::fabs(x[i][d] - c[d]) < (*slab)[d] / 4;
+    }
+    if (inner) {
       sin += p[i];
       nin += 1;
     }
@@ -146,6 +206,7 @@ template <int D>
 DropResult run_drop(const DropSetup& d) {
   const SolverParams s = drop_solver_params(d);
   ParticleSet<D> ps = build_particles<D>(drop_geometry(d), s);
+  jitter_fluid(ps, d.jitter, d.l0, d.seed);
   Solver<D> solver(s, ps, 0.0, 0);
   solver.initialize(true);
   DropResult res;
@@ -153,10 +214,12 @@ DropResult run_drop(const DropSetup& d) {
   res.radius_eff = volume_radius(D, ps.size(), d.l0);
   res.dp_theory = (D - 1) * d.sigma / res.radius_eff;
   double sum = 0, sum2 = 0, sumi = 0, cnt = 0;
-  res.samples.push_back(sample_drop(ps, res.radius_eff, 0.0, 0.0));
+  const Point3* slab = is_slab(d) ? &d.slab : nullptr;
+  res.samples.push_back(sample_drop(ps, res.radius_eff, 0.0, 0.0, slab, d.slab_margin));
   while (solver.time() < d.end_time) {
     const StepReport r = solver.step();
-    const DropSample smp = sample_drop(ps, res.radius_eff, r.time, r.kinetic_energy);
+    const DropSample smp =
+        sample_drop(ps, res.radius_eff, r.time, r.kinetic_energy, slab, d.slab_margin);
     res.samples.push_back(smp);
     if (r.time >= d.average_from) {
       sum += smp.p_inner * r.dt;
