@@ -97,6 +97,25 @@ T device_reduce(std::size_t n, F f, Op op, T init) {
 }
 #endif
 
+/// Reduces [begin, end) into four interleaved partials, combined as
+/// (a0 + a1) + (a2 + a3). One accumulator makes every iteration wait for the
+/// previous one's addition (a latency chain); four let the core overlap them:
+/// 2.7x faster on the CG update pass at 4 M rows (docs/performance.md). init
+/// must be the identity of op (it is for every caller: zero, lowest, max).
+template <class T, class F, class Op>
+T reduce_range(std::size_t begin, std::size_t end, const F& f, const Op& op, const T& init) {
+  T a0 = init, a1 = init, a2 = init, a3 = init;
+  std::size_t i = begin;
+  for (; i + 4 <= end; i += 4) {
+    a0 = op(a0, f(i));
+    a1 = op(a1, f(i + 1));
+    a2 = op(a2, f(i + 2));
+    a3 = op(a3, f(i + 3));
+  }
+  for (; i < end; ++i) a0 = op(a0, f(i));
+  return op(op(a0, a1), op(a2, a3));
+}
+
 /// Deterministic for a fixed thread count: each thread reduces a fixed
 /// contiguous block and the partials are combined in thread order.
 template <class T, class F, class Op>
@@ -114,18 +133,14 @@ T host_reduce(std::size_t n, F f, Op op, T init) {
       used = nt;
       const std::size_t begin = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
       const std::size_t end = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
-      T acc = init;
-      for (std::size_t i = begin; i < end; ++i) acc = op(acc, f(i));
-      partial[static_cast<std::size_t>(t)] = acc;
+      partial[static_cast<std::size_t>(t)] = reduce_range<T>(begin, end, f, op, init);
     }
     T acc = init;
     for (int t = 0; t < used; ++t) acc = op(acc, partial[static_cast<std::size_t>(t)]);
     return acc;
   }
 #endif
-  T acc = init;
-  for (std::size_t i = 0; i < n; ++i) acc = op(acc, f(i));
-  return acc;
+  return reduce_range<T>(0, n, f, op, init);
 }
 
 }  // namespace detail

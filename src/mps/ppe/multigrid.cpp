@@ -70,9 +70,7 @@ constexpr int kCenterSlot = 13;    // offset (0, 0, 0)
 constexpr int kCoarseSweeps = 10;  // Jacobi sweeps on a coarsest level too large for Cholesky
 
 MPS_HD inline Real row_times(const CsrView& m, std::size_t i, const Real* x) {
-  Real s = 0;
-  for (Offset k = m.row_ptr[i]; k < m.row_ptr[i + 1]; ++k) s += m.val[k] * x[m.col[k]];
-  return s;
+  return csr_row_dot(m, i, x);
 }
 
 Offset nonzeros(const CsrView& a) {

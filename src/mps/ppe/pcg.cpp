@@ -14,9 +14,7 @@ struct Sum2 {
 };
 
 MPS_HD inline Real row_times(const CsrView& m, std::size_t i, const Real* x) {
-  Real s = 0;
-  for (Offset k = m.row_ptr[i]; k < m.row_ptr[i + 1]; ++k) s += m.val[k] * x[m.col[k]];
-  return s;
+  return csr_row_dot(m, i, x);
 }
 
 }  // namespace detail
