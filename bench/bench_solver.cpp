@@ -37,6 +37,7 @@
 #include "mps/ppe/pressure_system.hpp"
 #include "mps/setup/particle_builder.hpp"
 #include "mps/time/solver.hpp"
+#include "traffic_model.hpp"
 
 #ifndef MPS_SOURCE_DIR
 #define MPS_SOURCE_DIR "."
@@ -213,6 +214,9 @@ struct Result {
   double particle_steps_per_second = 0;
   double untimed_seconds_per_step = 0;
   std::vector<exec::TimerEntry> kernels;  // summed over the measured steps
+  bench::TrafficSizes traffic_sizes;      // of the final state, for the byte model
+  // One Jacobi-PCG iteration (its three passes) alone on the last matrix.
+  double cg_iteration_seconds = 0, cg_iteration_best_seconds = 0;
   // SpMV on the last assembled matrix
   std::size_t rows = 0;
   long long nonzeros = 0;
@@ -298,6 +302,16 @@ void run_case(const Options& o, const Case& c, Result& res) {
   }
   res.rows = a.rows;
   res.nonzeros = static_cast<long long>(system.matrix().nonzeros());
+  res.traffic_sizes.dimension = D;
+  res.traffic_sizes.particles = static_cast<double>(a.rows);
+  res.traffic_sizes.neighbor_pairs = static_cast<double>(search.total_pairs());
+  res.traffic_sizes.matrix_nonzeros = static_cast<double>(res.nonzeros);
+  res.traffic_sizes.cells = static_cast<double>(search.grid().num_cells());
+  {
+    int bits = 1;  // as the search sorts: bits for the cell ids, 8 per radix pass
+    while (bits < 32 && (std::uint64_t{1} << bits) < search.grid().num_cells()) ++bits;
+    res.traffic_sizes.sort_passes = (bits + 7) / 8;
+  }
   res.nonzeros_per_row = a.rows > 0 ? double(res.nonzeros) / double(a.rows) : 0;
   exec::Buffer<Real> y(b, a.rows);
   const exec::View<const Real> x = particles.pressure.cview();
@@ -325,6 +339,38 @@ void run_case(const Options& o, const Case& c, Result& res) {
     res.spmv_gather_bandwidth_gbs = bytes.gather_per_row * rows / res.spmv_seconds * 1e-9;
   }
   if (best > 0) res.spmv_best_bandwidth_gbs = bytes.compulsory_per_row * rows / best * 1e-9;
+
+  // Jacobi-PCG iterations alone on the same matrix, right after the SpMV (the
+  // same quiet or busy moment of the machine): the three passes of an
+  // iteration, timed per solve of kCgIterations iterations (tolerance 0).
+  constexpr int kCgIterations = 10;
+  ppe::PcgSolver cg(b);
+  exec::Buffer<Real> xs(b, a.rows);
+  double cg_sum = 0, cg_best = 0;
+  int cg_solves = 0;
+  for (int k = 0; k < o.spmv_repeats + 1; ++k) {
+    xs.fill_zero();
+    exec::synchronize(b);
+    exec::Timers::global().reset();
+    const ppe::SolveResult sr =
+        cg.solve(a, system.rhs(), xs.view(), system.inv_diag(), Real(0), kCgIterations);
+    exec::synchronize(b);
+    if (sr.iterations <= 0) break;
+    double pass_seconds = 0;
+    for (const exec::TimerEntry& e : exec::Timers::global().entries())
+      if (e.label == "pcg_spmv_dot" || e.label == "pcg_update" || e.label == "pcg_direction")
+        pass_seconds += e.seconds;
+    const double per_iteration = pass_seconds / sr.iterations;
+    if (k == 0) continue;  // first touch of the solver's vectors
+    cg_sum += per_iteration;
+    cg_best = cg_solves == 0 ? per_iteration : std::min(cg_best, per_iteration);
+    ++cg_solves;
+  }
+  exec::Timers::global().reset();
+  if (cg_solves > 0) {
+    res.cg_iteration_seconds = cg_sum / cg_solves;
+    res.cg_iteration_best_seconds = cg_best;
+  }
   res.ok = true;
 }
 
@@ -400,6 +446,18 @@ nlohmann::json to_json(const Result& r, const Options& o, const exec::CopyBandwi
   j["copy_bytes_per_array"] = copy.bytes_per_array;
   // Like with like: the fastest SpMV call against the fastest copy (STREAM style).
   j["spmv_fraction_of_copy"] = copy.best_gbs > 0 ? r.spmv_best_bandwidth_gbs / copy.best_gbs : 0.0;
+  // Achieved bandwidth of every modelled label and of the step's parts, against
+  // the same copy (bench/traffic_model.hpp). The CG model is Jacobi-PCG's.
+  const bench::TrafficReport t = bench::traffic_report(r.kernels, r.steps, r.traffic_sizes);
+  j["traffic"] = bench::to_json(t, r.particles, copy.best_gbs);
+  if (r.preconditioner == "jacobi") {
+    const double bytes = bench::cg_iteration_bytes_per_row(r.nonzeros_per_row);
+    const double gbs =
+        r.ns_per_particle_per_cg_iteration > 0 ? bytes / r.ns_per_particle_per_cg_iteration : 0.0;
+    j["cg_iteration_bytes_per_row"] = bytes;
+    j["cg_iteration_bandwidth_gbs"] = gbs;
+    j["cg_iteration_fraction_of_copy"] = copy.best_gbs > 0 ? gbs / copy.best_gbs : 0.0;
+  }
   return j;
 }
 
@@ -447,6 +505,33 @@ void print_kernels(const Result& r) {
               100.0 * pcg / r.steps / r.seconds_per_step);
   std::printf("  %-26s %10.3f %6.1f%%\n", "(untimed host work)", 1e3 * r.untimed_seconds_per_step,
               100.0 * r.untimed_seconds_per_step / r.seconds_per_step);
+}
+
+/// Bytes moved (compulsory model) and bandwidth achieved, per part of the step.
+void print_traffic(const Result& r, const exec::CopyBandwidth& copy) {
+  if (!r.ok) return;
+  const bench::TrafficReport t = bench::traffic_report(r.kernels, r.steps, r.traffic_sizes);
+  const char* names[3] = {"non-PPE (search, operators)", "PPE assembly", "CG solve (modelled)"};
+  std::printf("  %-28s %12s %9s %8s\n", "traffic (compulsory)", "B/particle", "GB/s", "of copy");
+  for (int k = 0; k < 3; ++k) {
+    const double s = t.group_seconds[k];
+    const double gbs = s > 0 ? t.group_bytes[k] / s * 1e-9 : 0;
+    std::printf("  %-28s %12.0f %9.2f %7.1f%%\n", names[k], t.group_bytes[k] / r.particles, gbs,
+                copy.best_gbs > 0 ? 100 * gbs / copy.best_gbs : 0.0);
+  }
+  std::printf("  %-28s %10.3f ms/step\n", "(unmodelled labels)",
+              1e3 * t.unmodelled_seconds_per_step);
+  const double cg_bytes = bench::cg_iteration_bytes_per_row(r.nonzeros_per_row) * double(r.rows);
+  auto frac = [&](double seconds, double bytes) {
+    return seconds > 0 && copy.best_gbs > 0 ? 100 * bytes / seconds * 1e-9 / copy.best_gbs : 0.0;
+  };
+  std::printf(
+      "  alone on the last matrix (best / mean of copy): SpMV %.1f%% / %.1f%%, "
+      "Jacobi-CG iteration %.1f%% / %.1f%% (%.0f B/row)\n",
+      frac(r.spmv_best_seconds, r.spmv_bytes_per_row * double(r.rows)),
+      frac(r.spmv_seconds, r.spmv_bytes_per_row * double(r.rows)),
+      frac(r.cg_iteration_best_seconds, cg_bytes), frac(r.cg_iteration_seconds, cg_bytes),
+      bench::cg_iteration_bytes_per_row(r.nonzeros_per_row));
 }
 
 }  // namespace
@@ -517,7 +602,10 @@ int main(int argc, char** argv) {
       print_result(r, copy);
       results.push_back(std::move(r));
     }
-  for (const Result& r : results) print_kernels(r);
+  for (const Result& r : results) {
+    print_kernels(r);
+    print_traffic(r, copy);
+  }
 
   if (!o.json_file.empty()) {
     nlohmann::json doc;
