@@ -450,13 +450,19 @@ nlohmann::json to_json(const Result& r, const Options& o, const exec::CopyBandwi
   // the same copy (bench/traffic_model.hpp). The CG model is Jacobi-PCG's.
   const bench::TrafficReport t = bench::traffic_report(r.kernels, r.steps, r.traffic_sizes);
   j["traffic"] = bench::to_json(t, r.particles, copy.best_gbs);
-  if (r.preconditioner == "jacobi") {
-    const double bytes = bench::cg_iteration_bytes_per_row(r.nonzeros_per_row);
-    const double gbs =
-        r.ns_per_particle_per_cg_iteration > 0 ? bytes / r.ns_per_particle_per_cg_iteration : 0.0;
-    j["cg_iteration_bytes_per_row"] = bytes;
-    j["cg_iteration_bandwidth_gbs"] = gbs;
-    j["cg_iteration_fraction_of_copy"] = copy.best_gbs > 0 ? gbs / copy.best_gbs : 0.0;
+  {
+    // The Jacobi-PCG iteration alone on the last matrix, like the SpMV: the
+    // mean and the fastest of the timed solves, against the fastest copy.
+    const double per_row = bench::cg_iteration_bytes_per_row(r.nonzeros_per_row);
+    const double bytes = per_row * double(r.rows);
+    const double mean = r.cg_iteration_seconds > 0 ? bytes / r.cg_iteration_seconds * 1e-9 : 0;
+    const double best =
+        r.cg_iteration_best_seconds > 0 ? bytes / r.cg_iteration_best_seconds * 1e-9 : 0;
+    j["cg_iteration_bytes_per_row"] = per_row;
+    j["cg_iteration_seconds"] = r.cg_iteration_seconds;
+    j["cg_iteration_bandwidth_gbs"] = mean;
+    j["cg_iteration_best_bandwidth_gbs"] = best;
+    j["cg_iteration_fraction_of_copy"] = copy.best_gbs > 0 ? best / copy.best_gbs : 0.0;
   }
   return j;
 }
