@@ -246,8 +246,8 @@ TEST(ParticleBuilder, FluidOverlappingWallIsAnError) {
   g.containers.push_back(c);
   const std::string msg = error_of([&] { build_particles<2>(g, params(2, Real(0.1))); });
   EXPECT_NE(msg.find("overlaps wall particle"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("fluid_boxes[0]"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("containers[0]"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("geometry.fluid_box[0]"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("geometry.container[0]"), std::string::npos) << msg;
 }
 
 TEST(ParticleBuilder, FluidOverlappingFluidIsAnError) {
@@ -257,7 +257,7 @@ TEST(ParticleBuilder, FluidOverlappingFluidIsAnError) {
   g.fluid_boxes.push_back({{Real(0.5), 0, 0}, {Real(1.5), Real(1), Real(1)}, {}});
   std::string msg = error_of([&] { build_particles<3>(g, params(3, l0)); });
   EXPECT_NE(msg.find("overlaps fluid particle"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("fluid_boxes[1]"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("geometry.fluid_box[1]"), std::string::npos) << msg;
 
   // Touching boxes share no lattice point: fine.
   g.fluid_boxes[1].min = {Real(1), 0, 0};
@@ -272,7 +272,7 @@ TEST(ParticleBuilder, FluidOverlappingFluidIsAnError) {
   s.radius = Real(0.25);
   h.fluid_spheres.push_back(s);
   msg = error_of([&] { build_particles<2>(h, params(2, l0)); });
-  EXPECT_NE(msg.find("fluid_spheres[0]"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("geometry.fluid_sphere[0]"), std::string::npos) << msg;
   // Lifted by a spacing: fine, and fluid outside every container is allowed.
   h.fluid_spheres[0].center[1] += l0;
   Container c;
@@ -366,7 +366,8 @@ TEST(ParticleBuilder, DegeneratePrimitivesAreErrors) {
   const SolverParams s = params(2, Real(0.1));
   Geometry g;
   g.fluid_boxes.push_back({{0, 0, 0}, {0, 1, 0}, {}});
-  EXPECT_NE(error_of([&] { build_particles<2>(g, s); }).find("fluid_boxes[0]"), std::string::npos);
+  EXPECT_NE(error_of([&] { build_particles<2>(g, s); }).find("geometry.fluid_box[0]"),
+            std::string::npos);
   g.fluid_boxes[0].max = {Real(0.05), 1, 0};  // thinner than l0
   EXPECT_NE(error_of([&] { build_particles<2>(g, s); }).find("no particle"), std::string::npos);
   g.fluid_boxes[0].max = {1, 1, 0};

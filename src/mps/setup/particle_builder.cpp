@@ -238,7 +238,7 @@ Plan make_plan(const Geometry& g, const SolverParams& s) {
                                 static_cast<double>(std::numeric_limits<Index>::max()));
   Plan p;
   for (std::size_t i = 0; i < g.fluid_boxes.size(); ++i) {
-    const std::string what = name_of("fluid_boxes", i);
+    const std::string what = name_of("geometry.fluid_box", i);
     const IBox b = lattice_box<D>(g.fluid_boxes[i].min, g.fluid_boxes[i].max, l0, what);
     const double c = box_count<D>(b);
     if (c <= 0)
@@ -250,7 +250,7 @@ Plan make_plan(const Geometry& g, const SolverParams& s) {
     p.fluid += c;
   }
   for (std::size_t i = 0; i < g.fluid_spheres.size(); ++i) {
-    const std::string what = name_of("fluid_spheres", i);
+    const std::string what = name_of("geometry.fluid_sphere", i);
     const SphereLattice sl = sphere_lattice<D>(g.fluid_spheres[i], l0, what);
     const double c = sphere_count<D>(sl, limit);
     if (c <= 0) throw GeometryError(what + " contains no particle: its radius is too small");
@@ -260,14 +260,14 @@ Plan make_plan(const Geometry& g, const SolverParams& s) {
     p.fluid += c;
   }
   for (std::size_t i = 0; i < g.containers.size(); ++i) {
-    const std::string what = name_of("containers", i);
+    const std::string what = name_of("geometry.container", i);
     const ContainerBoxes cb = container_boxes<D>(g.containers[i], s, l0, what);
     p.containers.push_back(cb);
     p.names.push_back(what);
     p.total += box_count<D>(cb.outer) - box_count<D>(cb.inner);
   }
   for (std::size_t i = 0; i < g.wall_boxes.size(); ++i) {
-    const std::string what = name_of("wall_boxes", i);
+    const std::string what = name_of("geometry.wall_box", i);
     const IBox b = lattice_box<D>(g.wall_boxes[i].min, g.wall_boxes[i].max, l0, what);
     const double c = box_count<D>(b);
     if (c <= 0) throw GeometryError(what + " contains no particle: it is thinner than the spacing");
