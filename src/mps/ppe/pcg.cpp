@@ -26,28 +26,33 @@ void spmv(exec::Backend b, const CsrView& a, exec::View<const Real> x, exec::Vie
       MPS_LAMBDA(std::size_t i) { y[i] = detail::row_times(m, i, x.data()); });
 }
 
-SolveResult PcgSolver::solve(const CsrView& a, exec::View<const Real> rhs, exec::View<Real> x,
-                             exec::View<const Real> inv_diag, Real tolerance, int max_iterations) {
-  const std::size_t n = a.rows;
+Real PcgSolver::start(std::size_t n, exec::View<const Real> rhs, exec::View<Real> x,
+                      SolveResult& result) {
   r_.resize(n);
   z_.resize(n);
   p_.resize(n);
   q_.resize(n);
+  const Real bnorm = std::sqrt(exec::reduce_sum<Real>(
+      backend_, "pcg_norm_b", n, MPS_LAMBDA(std::size_t i) { return rhs[i] * rhs[i]; }));
+  if (bnorm == Real(0)) {
+    exec::parallel_for(
+        backend_, "pcg_zero", n, MPS_LAMBDA(std::size_t i) { x[i] = 0; });
+    result.converged = true;
+  }
+  return bnorm;
+}
+
+SolveResult PcgSolver::solve(const CsrView& a, exec::View<const Real> rhs, exec::View<Real> x,
+                             exec::View<const Real> inv_diag, Real tolerance, int max_iterations) {
+  const std::size_t n = a.rows;
+  SolveResult result;
+  const Real bnorm = start(n, rhs, x, result);
+  if (result.converged) return result;
   exec::View<Real> r = r_.view(), z = z_.view(), p = p_.view(), q = q_.view();
   const CsrView m = a;
   const bool precond = inv_diag.size() == n && n > 0;
   const exec::Backend b = backend_;
   using detail::Sum2;
-
-  const Real bnorm = std::sqrt(exec::reduce_sum<Real>(
-      b, "pcg_norm_b", n, MPS_LAMBDA(std::size_t i) { return rhs[i] * rhs[i]; }));
-  SolveResult result;
-  if (bnorm == Real(0)) {
-    exec::parallel_for(
-        b, "pcg_zero", n, MPS_LAMBDA(std::size_t i) { x[i] = 0; });
-    result.converged = true;
-    return result;
-  }
   Sum2 s = exec::reduce_sum<Sum2>(
       b, "pcg_init", n, MPS_LAMBDA(std::size_t i) {
         const Real ri = rhs[i] - detail::row_times(m, i, x.data());
@@ -99,23 +104,12 @@ SolveResult PcgSolver::solve(const CsrView& a, exec::View<const Real> rhs, exec:
 SolveResult PcgSolver::solve(const CsrView& a, exec::View<const Real> rhs, exec::View<Real> x,
                              MultigridPreconditioner& mg, Real tolerance, int max_iterations) {
   const std::size_t n = a.rows;
-  r_.resize(n);
-  z_.resize(n);
-  p_.resize(n);
-  q_.resize(n);
+  SolveResult result;
+  const Real bnorm = start(n, rhs, x, result);
+  if (result.converged) return result;
   exec::View<Real> r = r_.view(), z = z_.view(), p = p_.view(), q = q_.view();
   const CsrView m = a;
   const exec::Backend b = backend_;
-
-  const Real bnorm = std::sqrt(exec::reduce_sum<Real>(
-      b, "pcg_norm_b", n, MPS_LAMBDA(std::size_t i) { return rhs[i] * rhs[i]; }));
-  SolveResult result;
-  if (bnorm == Real(0)) {
-    exec::parallel_for(
-        b, "pcg_zero", n, MPS_LAMBDA(std::size_t i) { x[i] = 0; });
-    result.converged = true;
-    return result;
-  }
   const Real rr0 = exec::reduce_sum<Real>(
       b, "pcg_init", n, MPS_LAMBDA(std::size_t i) {
         const Real ri = rhs[i] - detail::row_times(m, i, x.data());
