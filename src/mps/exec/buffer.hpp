@@ -54,7 +54,7 @@ class Buffer {
   ~Buffer() { free_bytes(backend_, data_); }
 
   /// Resizes; contents are not preserved (use resize_preserve for that).
-  /// Contents are not kept. Growing a buffer that already holds data
+  /// Growing a buffer that already holds data
   /// reserves a quarter more than asked: the per-step buffers (neighbour
   /// list, PPE matrix) grow by a few entries most steps, and reallocating
   /// them exactly each time put a page fault on every fresh 4 KiB page of the
