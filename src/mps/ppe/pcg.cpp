@@ -17,6 +17,21 @@ MPS_HD inline Real row_times(const CsrView& m, std::size_t i, const Real* x) {
   return csr_row_dot(m, i, x);
 }
 
+/// ||b||; for b = 0 also x = 0 and the result marked converged (both solves
+/// begin so). A free function: nvcc allows no extended lambda in a private
+/// member.
+Real start_solve(exec::Backend b, std::size_t n, exec::View<const Real> rhs, exec::View<Real> x,
+                 SolveResult& result) {
+  const Real bnorm = std::sqrt(exec::reduce_sum<Real>(
+      b, "pcg_norm_b", n, MPS_LAMBDA(std::size_t i) { return rhs[i] * rhs[i]; }));
+  if (bnorm == Real(0)) {
+    exec::parallel_for(
+        b, "pcg_zero", n, MPS_LAMBDA(std::size_t i) { x[i] = 0; });
+    result.converged = true;
+  }
+  return bnorm;
+}
+
 }  // namespace detail
 
 void spmv(exec::Backend b, const CsrView& a, exec::View<const Real> x, exec::View<Real> y) {
@@ -26,27 +41,19 @@ void spmv(exec::Backend b, const CsrView& a, exec::View<const Real> x, exec::Vie
       MPS_LAMBDA(std::size_t i) { y[i] = detail::row_times(m, i, x.data()); });
 }
 
-Real PcgSolver::start(std::size_t n, exec::View<const Real> rhs, exec::View<Real> x,
-                      SolveResult& result) {
+void PcgSolver::resize_work(std::size_t n) {
   r_.resize(n);
   z_.resize(n);
   p_.resize(n);
   q_.resize(n);
-  const Real bnorm = std::sqrt(exec::reduce_sum<Real>(
-      backend_, "pcg_norm_b", n, MPS_LAMBDA(std::size_t i) { return rhs[i] * rhs[i]; }));
-  if (bnorm == Real(0)) {
-    exec::parallel_for(
-        backend_, "pcg_zero", n, MPS_LAMBDA(std::size_t i) { x[i] = 0; });
-    result.converged = true;
-  }
-  return bnorm;
 }
 
 SolveResult PcgSolver::solve(const CsrView& a, exec::View<const Real> rhs, exec::View<Real> x,
                              exec::View<const Real> inv_diag, Real tolerance, int max_iterations) {
   const std::size_t n = a.rows;
   SolveResult result;
-  const Real bnorm = start(n, rhs, x, result);
+  resize_work(n);
+  const Real bnorm = detail::start_solve(backend_, n, rhs, x, result);
   if (result.converged) return result;
   exec::View<Real> r = r_.view(), z = z_.view(), p = p_.view(), q = q_.view();
   const CsrView m = a;
@@ -105,7 +112,8 @@ SolveResult PcgSolver::solve(const CsrView& a, exec::View<const Real> rhs, exec:
                              MultigridPreconditioner& mg, Real tolerance, int max_iterations) {
   const std::size_t n = a.rows;
   SolveResult result;
-  const Real bnorm = start(n, rhs, x, result);
+  resize_work(n);
+  const Real bnorm = detail::start_solve(backend_, n, rhs, x, result);
   if (result.converged) return result;
   exec::View<Real> r = r_.view(), z = z_.view(), p = p_.view(), q = q_.view();
   const CsrView m = a;

@@ -30,9 +30,7 @@ class PcgSolver {
                     MultigridPreconditioner& mg, Real tolerance, int max_iterations);
 
  private:
-  /// Sizes the work vectors and returns ||b||; for b = 0 sets x = 0 and
-  /// marks the result converged (both solves begin the same way).
-  Real start(std::size_t n, exec::View<const Real> rhs, exec::View<Real> x, SolveResult& result);
+  void resize_work(std::size_t n);
 
   exec::Buffer<Real> r_, z_, p_, q_;
   exec::Backend backend_;
