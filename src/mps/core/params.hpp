@@ -34,7 +34,7 @@ enum class PpeSolver { cg };
 enum class Preconditioner {
   none,
   jacobi,    ///< diagonal
-  multigrid  ///< aggregation multigrid V-cycle (ppe/multigrid.hpp)
+  multigrid  ///< one aggregation-multigrid cycle per CG iteration (ppe/multigrid.hpp)
 };
 
 enum class OutOfDomain { remove, error };

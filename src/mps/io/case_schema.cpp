@@ -167,7 +167,7 @@ std::vector<P> ppe_params() {
           {{"none", Preconditioner::none},
            {"jacobi", Preconditioner::jacobi},
            {"multigrid", Preconditioner::multigrid}},
-          "preconditioner of the PPE solver: jacobi (diagonal), or multigrid (one V-cycle of "
+          "preconditioner of the PPE solver: jacobi (diagonal), or multigrid (one cycle of "
           "aggregation multigrid per CG iteration, aggregates from the particles' cells: fewer "
           "iterations, growing far slower with the resolution; see docs/performance.md)"),
       real<Case>("ppe.tolerance", MPS_FIELD(solver.ppe_tolerance), "",

@@ -23,7 +23,7 @@ class PcgSolver {
   SolveResult solve(const CsrView& a, exec::View<const Real> b, exec::View<Real> x,
                     exec::View<const Real> inv_diag, Real tolerance, int max_iterations);
 
-  /// The same with z = M^-1 r one multigrid V-cycle (mg must be set up for
+  /// The same with z = M^-1 r one multigrid cycle (mg must be set up for
   /// a). The cycle is a separate pass, so an iteration has four: q = A p
   /// with (p, q); x, r with (r, r); the cycle; (r, z); then p.
   SolveResult solve(const CsrView& a, exec::View<const Real> b, exec::View<Real> x,
