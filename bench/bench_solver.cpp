@@ -291,12 +291,10 @@ void run_case(const Options& o, const Case& c, Result& res) {
   system.assemble(particles.view(), search.list(), c.solver, solver.constants(), solver.next_dt());
   const ppe::CsrView a = system.matrix().view();
   if (c.solver.preconditioner == Preconditioner::multigrid) {
-    const CellGrid<D> g = ppe::aggregation_grid(search.grid(), solver.constants().re_max,
-                                                solver.constants().re_laplacian);
-    exec::Buffer<ppe::CellCoord> cells(b, a.rows);
-    ppe::cell_coordinates<D>(b, g, particles.pos.cview(), cells.view());
-    int dims[3] = {1, 1, 1};
-    for (int d = 0; d < D; ++d) dims[d] = g.dims[d];
+    exec::Buffer<ppe::CellCoord> cells(b);
+    int dims[3];
+    ppe::aggregation_cells<D>(b, search.grid(), solver.constants().re_max,
+                              solver.constants().re_laplacian, particles.pos.cview(), cells, dims);
     ppe::MultigridPreconditioner mg(b);
     if (mg.setup(a, cells.cview(), dims)) res.mg_levels = mg.levels();
   }

@@ -60,11 +60,8 @@ struct Tank {
     }
     ops::detect_free_surface<D>(kHost, v, nb.list(), s, c);
     sys.assemble(v, nb.list(), s, c, dt);
-    const CellGrid<D> g =
-        ppe::aggregation_grid(nb.grid(), c.re_max * search_factor, c.re_laplacian);
-    coords.resize(p.size());
-    ppe::cell_coordinates<D>(kHost, g, p.pos.cview(), coords.view());
-    for (int d = 0; d < D; ++d) dims[d] = g.dims[d];
+    ppe::aggregation_cells<D>(kHost, nb.grid(), c.re_max * search_factor, c.re_laplacian,
+                              p.pos.cview(), coords, dims);
   }
 
   std::size_t rows() const { return sys.matrix().rows; }

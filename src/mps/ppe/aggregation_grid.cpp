@@ -42,11 +42,26 @@ void cell_coordinates(exec::Backend b, const CellGrid<D>& g, exec::View<const Ve
       });
 }
 
+template <int D>
+void aggregation_cells(exec::Backend b, const CellGrid<D>& search, Real search_radius,
+                       Real matrix_radius, exec::View<const Vec<D>> pos,
+                       exec::Buffer<CellCoord>& coords, int dims[3]) {
+  const CellGrid<D> g = aggregation_grid(search, search_radius, matrix_radius);
+  coords.resize(pos.size());
+  cell_coordinates<D>(b, g, pos, coords.view());
+  for (int d = 0; d < 3; ++d) dims[d] = d < D ? g.dims[d] : 1;
+}
+
 template CellGrid<2> aggregation_grid<2>(const CellGrid<2>&, Real, Real);
 template CellGrid<3> aggregation_grid<3>(const CellGrid<3>&, Real, Real);
 template void cell_coordinates<2>(exec::Backend, const CellGrid<2>&, exec::View<const Vec<2>>,
                                   exec::View<CellCoord>);
 template void cell_coordinates<3>(exec::Backend, const CellGrid<3>&, exec::View<const Vec<3>>,
                                   exec::View<CellCoord>);
+
+template void aggregation_cells<2>(exec::Backend, const CellGrid<2>&, Real, Real,
+                                   exec::View<const Vec<2>>, exec::Buffer<CellCoord>&, int[3]);
+template void aggregation_cells<3>(exec::Backend, const CellGrid<3>&, Real, Real,
+                                   exec::View<const Vec<3>>, exec::Buffer<CellCoord>&, int[3]);
 
 }  // namespace mps::ppe

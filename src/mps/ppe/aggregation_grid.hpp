@@ -26,4 +26,12 @@ template <int D>
 void cell_coordinates(exec::Backend b, const CellGrid<D>& g, exec::View<const Vec<D>> pos,
                       exec::View<CellCoord> out);
 
+/// What MultigridPreconditioner::setup needs from the geometry, in one call:
+/// the search grid rescaled (aggregation_grid), the cell of every position in
+/// it (coords, resized to pos.size()) and its dims (unused axes 1).
+template <int D>
+void aggregation_cells(exec::Backend b, const CellGrid<D>& search, Real search_radius,
+                       Real matrix_radius, exec::View<const Vec<D>> pos,
+                       exec::Buffer<CellCoord>& coords, int dims[3]);
+
 }  // namespace mps::ppe

@@ -271,12 +271,9 @@ ppe::SolveResult Solver<D>::solve_pressure(ParticleView<D> p) {
     // Aggregates from the particles' cells; a grid that breaks the
     // multigrid's contract (it cannot with cells >= re_laplacian) falls
     // back to Jacobi for this step rather than stopping the run.
-    const CellGrid<D> g =
-        ppe::aggregation_grid(neighbors_.grid(), constants_.re_max, constants_.re_laplacian);
-    cell_coords_.resize(p.n);
-    ppe::cell_coordinates<D>(backend_, g, p.pos, cell_coords_.view());
-    int dims[3] = {1, 1, 1};
-    for (int d = 0; d < D; ++d) dims[d] = g.dims[d];
+    int dims[3];
+    ppe::aggregation_cells<D>(backend_, neighbors_.grid(), constants_.re_max,
+                              constants_.re_laplacian, p.pos, cell_coords_, dims);
     if (multigrid_.setup(a, cell_coords_.cview(), dims))
       return pcg_.solve(a, system_.rhs(), p.pressure, multigrid_, params_.ppe_tolerance,
                         params_.ppe_max_iterations);
