@@ -5,6 +5,7 @@ option(MPS_ENABLE_CUDA "Compile the kernel sources with nvcc as well and enable 
 option(MPS_ENABLE_OPENMP "Parallelise host loops with OpenMP" ON)
 set(MPS_PRECISION "DOUBLE" CACHE STRING "Floating-point precision of Real: DOUBLE or SINGLE")
 set_property(CACHE MPS_PRECISION PROPERTY STRINGS DOUBLE SINGLE)
+option(MPS_ENABLE_MPI "Domain decomposition over MPI ranks and the PETSc pressure solve (ppe.solver = petsc)" OFF)
 option(MPS_BUILD_TESTS "Build the test suite" ON)
 option(MPS_BUILD_BENCH "Build the benchmarks" ON)
 option(MPS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -35,6 +36,14 @@ endif()
 
 if(MPS_ENABLE_OPENMP)
   find_package(OpenMP REQUIRED COMPONENTS CXX)
+endif()
+
+if(MPS_ENABLE_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  find_package(PkgConfig REQUIRED)
+  # Debian's petsc-dev installs PETSc.pc under /usr/lib/petsc.
+  set(ENV{PKG_CONFIG_PATH} "$ENV{PKG_CONFIG_PATH}:/usr/lib/petsc/lib/pkgconfig")
+  pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET PETSc)
 endif()
 
 find_package(fmt REQUIRED)

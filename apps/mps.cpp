@@ -3,11 +3,13 @@
 
 #include <iostream>
 
+#include "mps/app/distribution.hpp"
 #include "mps/app/info_command.hpp"
 #include "mps/app/render.hpp"
 #include "mps/app/run_command.hpp"
 
 int main(int argc, char** argv) {
+  const mps::app::ProcessSession session;  // MPI and PETSc in MPS_ENABLE_MPI builds
   CLI::App cli{"mps: incompressible free-surface flow by the MPS method"};
   cli.require_subcommand(1);
 

@@ -1,4 +1,7 @@
-add_library(mps_app STATIC run_command.cpp run_summary.cpp info_command.cpp progress.cpp render.cpp render_font.cpp)
+add_library(mps_app STATIC run_command.cpp run_summary.cpp info_command.cpp progress.cpp render.cpp render_font.cpp distribution.cpp)
 find_package(PNG REQUIRED)
 target_link_libraries(mps_app PUBLIC mps_time mps_setup mps_io spdlog::spdlog PRIVATE PNG::PNG)
+if(MPS_ENABLE_MPI)
+  target_link_libraries(mps_app PUBLIC mps_dist)
+endif()
 target_compile_definitions(mps_app PRIVATE MPS_VERSION="${PROJECT_VERSION}")

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/null_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -10,6 +11,7 @@
 #include <memory>
 #include <optional>
 
+#include "mps/app/distribution.hpp"
 #include "mps/app/progress.hpp"
 #include "mps/app/run_summary.hpp"
 #include "mps/exec/space.hpp"
@@ -36,6 +38,8 @@ const std::vector<std::string> kExtraColumns{"ppe_converged",      "surface_part
                                              "removed_particles",  "mean_pnd_error"};
 
 std::shared_ptr<spdlog::logger> make_logger(const std::string& dir, bool append) {
+  if (process_rank() != 0)  // rank 0 speaks for all
+    return std::make_shared<spdlog::logger>("mps", std::make_shared<spdlog::sinks::null_sink_mt>());
   auto console = std::make_shared<spdlog::sinks::stdout_color_sink_mt>();
   auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>(dir + "/log.txt", !append);
   console->set_pattern("%v");
@@ -51,17 +55,25 @@ class OutputWriter {
  public:
   /// A fresh run starts an empty collection; a restart passes the loaded
   /// one and the number of frames already written.
-  OutputWriter(const Case& c, PvdCollection pvd, std::size_t frames)
-      : case_(c), host_(exec::Backend::host), pvd_(std::move(pvd)), frames_(frames) {
+  /// With a decomposition (ex), frames gather the ranks' owned particles
+  /// into one file on rank 0 (collective: every rank calls frame()).
+  OutputWriter(const Case& c, PvdCollection pvd, std::size_t frames, DomainExchange<D>* ex)
+      : case_(c), host_(exec::Backend::host), pvd_(std::move(pvd)), frames_(frames), ex_(ex) {
     if (!pvd_.entries().empty()) last_frame_time_ = pvd_.entries().back().time;
   }
 
-  void frame(ParticleSet<D>& particles, double time) {
-    host_.copy_from(particles);
+  /// The first `owned` particles are this rank's (the ghosts follow).
+  void frame(ParticleSet<D>& particles, std::size_t owned, double time) {
+    if (ex_)
+      ex_->gather(particles, owned, host_);
+    else
+      host_.copy_from(particles);
     const std::string name = vtu_frame_name(frames_);
-    write_vtu<D>(case_.output.directory + "/" + name, host_, case_.output.fields,
-                 case_.output.encoding, time);
-    pvd_.add(time, name);
+    if (!ex_ || ex_->rank() == 0) {
+      write_vtu<D>(case_.output.directory + "/" + name, host_, case_.output.fields,
+                   case_.output.encoding, time);
+      pvd_.add(time, name);
+    }
     ++frames_;
     last_frame_time_ = time;
   }
@@ -75,6 +87,7 @@ class OutputWriter {
   PvdCollection pvd_;
   std::size_t frames_ = 0;
   double last_frame_time_ = -1;
+  DomainExchange<D>* ex_;
 };
 
 StepStats to_stats(const StepReport& r) {
@@ -94,6 +107,7 @@ StepStats to_stats(const StepReport& r) {
 /// the input has been checked, so a bad case never damages an earlier run.
 std::shared_ptr<spdlog::logger> open_output(const Case& c, const RunOptions& o,
                                             exec::Backend backend) {
+  if (process_rank() != 0) return make_logger(c.output.directory, false);
   const std::string what = o.out_dir.empty()
                                ? o.case_file + ": output.directory = \"" + c.output.directory + "\""
                                : "--out " + o.out_dir;
@@ -106,8 +120,9 @@ std::shared_ptr<spdlog::logger> open_output(const Case& c, const RunOptions& o,
   } catch (const spdlog::spdlog_ex& e) {
     throw CaseError(what + ": cannot write log.txt there: " + e.what());
   }
-  log->info("mps {} | case {} | backend {} | {} host thread(s)", MPS_VERSION, o.case_file,
-            exec::to_string(backend), exec::host_threads());
+  log->info("mps {} | case {} | backend {} | {} host thread(s){}", MPS_VERSION, o.case_file,
+            exec::to_string(backend), exec::host_threads(),
+            process_count() > 1 ? fmt::format(" x {} MPI ranks", process_count()) : "");
   write_resolved_case(c, c.output.directory + "/case_resolved.toml");
   return log;
 }
@@ -145,7 +160,15 @@ int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend) {
   // Everything that can be wrong with the input is checked before the
   // output directory is touched.
   StartState<D> start;
+  Distribution<D> dist;
   try {
+    dist = make_distribution<D>(c, o.case_file);
+    if (dist.exchange && restart)
+      throw CaseError("--restart " + o.restart + ": a restart runs on one process (the " +
+                      "checkpoint of a run on several ranks restarts there)");
+    if ((dist.exchange || dist.external) && backend != exec::Backend::host)
+      throw CaseError(o.case_file + ": ppe.solver = \"petsc\" and MPI ranks run with " +
+                      "--backend host only");
     if (restart)
       load_restart<D>(c, o, start);
     else
@@ -163,12 +186,14 @@ int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend) {
     return kExitBadInput;
   }
   std::shared_ptr<spdlog::logger> logger;
+  int opened = kExitOk;
   try {
     logger = open_output(c, o, backend);
   } catch (const CaseError& e) {
     spdlog::error("{}", e.what());
-    return kExitBadInput;
+    opened = kExitBadInput;
   }
+  if (agree_on(opened) != kExitOk) return kExitBadInput;  // rank 0 alone writes: all stop
   spdlog::logger& log = *logger;
   exec::Timers::global().reset();
   const io::CheckpointInfo& ck = start.checkpoint;
@@ -177,12 +202,21 @@ int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend) {
   log.info("particles: {} fluid, {} wall, {} dummy", kinds[0], kinds[1], kinds[2]);
 
   ParticleSet<D> particles(backend);
-  particles.copy_from(start.particles);
+  if (dist.exchange) {
+    ParticleSet<D> mine(exec::Backend::host);
+    dist.distribute(start.particles, mine);
+    particles.copy_from(mine);
+  } else {
+    particles.copy_from(start.particles);
+  }
   ParticleSet<D> last_good(backend);
+  std::size_t last_good_owned = 0;
   exec::Buffer<Vec<D>> last_good_search(backend);
 
   Solver<D> solver(c.solver, particles, restart ? ck.time : double(c.start_time),
                    restart ? long(ck.step) : 0L);
+  solver.set_distribution(dist.exchange.get(), dist.external.get());
+  if (dist.external) log.info("pressure solve: {} ({})", dist.external->description(), c.distributed.petsc_options);
   const SchemeConstants& k = solver.constants();
   log.info("scheme: source term {}, gradient {}, surface tension {}",
            c.solver.source_term == SourceTerm::standard ? "standard" : "kondo_koshizuka2011",
@@ -206,10 +240,15 @@ int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend) {
     solver.initialize(true);
   }
   OutputWriter<D> out(c, restart ? PvdCollection::load(dir, ck.time) : PvdCollection(dir),
-                      restart ? std::size_t(ck.frames) : 0);
-  if (!restart) out.frame(particles, solver.time());
-  StatsWriter stats = restart ? StatsWriter::reopen(dir + "/stats.csv", kExtraColumns, ck.step)
-                              : StatsWriter(dir + "/stats.csv", kExtraColumns);
+                      restart ? std::size_t(ck.frames) : 0, dist.exchange.get());
+  if (!restart) out.frame(particles, solver.owned(), solver.time());
+  const bool root = process_rank() == 0;
+  std::optional<StatsWriter> stats;
+  if (root)
+    stats.emplace(restart ? StatsWriter::reopen(dir + "/stats.csv", kExtraColumns, ck.step)
+                          : StatsWriter(dir + "/stats.csv", kExtraColumns));
+  ParticleSet<D> gathered(exec::Backend::host);
+  const exec::Buffer<Vec<D>> no_search(exec::Backend::host);
 
   RunTotals totals;
   totals.start_time = solver.time();
@@ -222,8 +261,11 @@ int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend) {
       restart && ck.next_checkpoint > ck.time ? ck.next_checkpoint : solver.time() + ck_interval;
   std::uint64_t checkpoints = restart ? ck.checkpoints : 0;
   long last_checkpoint_step = restart ? long(ck.step) : -1;
-  // Writes the particles p in the state s (and the loop's own counters).
-  auto checkpoint = [&](const ParticleSet<D>& p, const SolverState& s,
+  // Writes the particles p (the first `owned` on each rank) in the state s
+  // (and the loop's own counters). Collective with a decomposition: rank 0
+  // writes the gathered particles, without search positions (a restart of
+  // it on one process is then not bit-identical, and says so).
+  auto checkpoint = [&](ParticleSet<D>& p, std::size_t owned, const SolverState& s,
                         const exec::Buffer<Vec<D>>& search) {
     io::CheckpointInfo info;
     info.time = s.time;
@@ -235,8 +277,13 @@ int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend) {
     info.next_checkpoint = next_checkpoint;
     info.checkpoints = ++checkpoints;
     info.particle_spacing = c.solver.particle_spacing;
-    const std::string path = io::write_checkpoint<D>(dir, info, p, search);
     last_checkpoint_step = s.step;
+    if (dist.exchange) {
+      dist.exchange->gather(p, owned, gathered);
+      if (!root) return;
+    }
+    const std::string path = dist.exchange ? io::write_checkpoint<D>(dir, info, gathered, no_search)
+                                           : io::write_checkpoint<D>(dir, info, p, search);
     log.info("checkpoint: {} (step {}, t = {:.6f} s)", path, s.step, s.time);
   };
 
@@ -244,6 +291,7 @@ int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend) {
   try {
     while (solver.time() < c.end_time - eps && (c.max_steps < 0 || totals.steps < c.max_steps)) {
       last_good.copy_from(particles);
+      last_good_owned = solver.owned();
       exec::deep_copy(last_good_search, solver.search_positions());
       const SolverState good = solver.state();
       try {
@@ -252,7 +300,7 @@ int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend) {
         const double extras[] = {r.ppe_converged ? 1.0 : 0.0,  double(r.surface_particles),
                                  double(r.gradient_fallbacks), double(r.collisions),
                                  double(r.removed_particles),  double(r.mean_pnd_error)};
-        stats.write(to_stats(r), extras);
+        if (stats) stats->write(to_stats(r), extras);
         if (!r.ppe_converged)
           log.warn("step {}: the pressure solve did not converge ({} iterations, residual {:.3e})",
                    r.step, r.ppe_iterations, r.ppe_residual);
@@ -262,12 +310,12 @@ int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend) {
               "remain",
               r.step, r.time, r.removed_particles, r.particles);
         if (solver.time() >= next_output - eps) {
-          out.frame(particles, solver.time());
+          out.frame(particles, solver.owned(), solver.time());
           while (next_output <= solver.time() + eps) next_output += c.output_interval;
         }
         if (ck_interval > 0 && solver.time() >= next_checkpoint - ck_eps) {
           while (next_checkpoint <= solver.time() + ck_eps) next_checkpoint += ck_interval;
-          checkpoint(particles, solver.state(), solver.search_positions());
+          checkpoint(particles, solver.owned(), solver.state(), solver.search_positions());
         }
         if (progress.due()) log.info("{}", progress.line(r.time, r.step, r.dt, r.particles));
       } catch (const DivergenceError& e) {
@@ -276,27 +324,27 @@ int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend) {
         log.error("the run diverged at step {} (t = {:.6f} s): {}", good.step + 1, e.time(),
                   e.what());
         particles.copy_from(last_good);
-        if (out.last_frame_time() < good.time) out.frame(particles, good.time);
+        if (out.last_frame_time() < good.time) out.frame(particles, last_good_owned, good.time);
         log.error("the last good state (step {}, t = {:.6f} s) is frame {} in {}", good.step,
                   good.time, out.frames() - 1, dir);
-        checkpoint(particles, good, last_good_search);
+        checkpoint(particles, last_good_owned, good, last_good_search);
         exit_code = kExitDiverged;
         totals.status = "diverged";
         break;
       }
     }
   } catch (...) {
-    stats.flush();
+    if (stats) stats->flush();
     throw;
   }
-  stats.flush();
+  if (stats) stats->flush();
   if (exit_code == kExitOk && out.last_frame_time() < solver.time())
-    out.frame(particles, solver.time());
+    out.frame(particles, solver.owned(), solver.time());
   if (exit_code == kExitOk && ck_interval > 0 && last_checkpoint_step != solver.step_count())
-    checkpoint(particles, solver.state(), solver.search_positions());
+    checkpoint(particles, solver.owned(), solver.state(), solver.search_positions());
   totals.end_time = solver.time();
   totals.wall_s = progress.elapsed_s();
-  write_run_summary(c, kinds, totals, backend, dir + "/summary.json");
+  if (root) write_run_summary(c, kinds, totals, backend, dir + "/summary.json");
   log.info("done: {} steps, t = {:.6f} s, wall {} ({:.3g} particle-steps/s)", totals.steps,
            solver.time(), format_duration(totals.wall_s),
            totals.wall_s > 0 ? double(totals.particle_steps) / totals.wall_s : 0.0);
@@ -335,10 +383,13 @@ int run_case(const RunOptions& o) {
                                    : run_dimension<3>(c, o, backend);
   } catch (const std::bad_alloc&) {
     spdlog::error("{}: out of memory", o.case_file);
-    return kExitInternal;
+    return abort_all_if_distributed(kExitInternal);
   } catch (const std::exception& e) {
-    spdlog::error("internal error: {}", e.what());
-    return kExitInternal;
+    if (process_rank() == 0)
+      spdlog::error("internal error: {}", e.what());
+    else  // the other ranks' console log is off
+      fmt::print(stderr, "rank {}: internal error: {}\n", process_rank(), e.what());
+    return abort_all_if_distributed(kExitInternal);
   }
 }
 

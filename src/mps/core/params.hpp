@@ -29,7 +29,11 @@ enum class SurfaceDetection {
   pnd_distribution  ///< and the neighbour-distribution check (Khayyer et al. 2009)
 };
 
-enum class PpeSolver { cg };
+enum class PpeSolver {
+  automatic,  ///< cg on one process, petsc on several
+  cg,         ///< our PCG (ppe/pcg.hpp), one process
+  petsc       ///< PETSc KSP (src/mps/dist), any number of MPI ranks; MPS_ENABLE_MPI builds
+};
 
 enum class Preconditioner {
   none,
@@ -70,7 +74,7 @@ struct SolverParams {
   Real gradient_det_min = 0.2;    ///< iribe_nakaza2011 falls back below this det
 
   // pressure solve
-  PpeSolver ppe_solver = PpeSolver::cg;
+  PpeSolver ppe_solver = PpeSolver::automatic;
   Preconditioner preconditioner = Preconditioner::jacobi;
   Real ppe_tolerance = 1.0e-8;  ///< relative residual ||r|| / ||b||
   int ppe_max_iterations = 2000;

@@ -18,6 +18,14 @@ struct OutputParams {
   int progress_interval_s = 2;   ///< wall seconds between progress lines
 };
 
+/// How a run spreads over MPI ranks (MPS_ENABLE_MPI builds).
+struct DistributedParams {
+  std::string petsc_options =
+      "-ksp_type cg -pc_type hypre -pc_hypre_type boomeramg "
+      "-pc_hypre_boomeramg_relax_type_all symmetric-SOR/Jacobi";
+  Real max_imbalance = 0.1;  ///< rebalance above (1 + this) x the mean particles per rank
+};
+
 struct Case {
   std::string source_file;  ///< path of the TOML file it came from
   std::string name;         ///< [simulation] name, default: file stem
@@ -28,6 +36,7 @@ struct Case {
   SolverParams solver;
   Geometry geometry;
   OutputParams output;
+  DistributedParams distributed;
 };
 
 }  // namespace mps

@@ -160,8 +160,16 @@ std::vector<P> scheme_params() {
 
 std::vector<P> ppe_params() {
   return {
-      choice<Case, PpeSolver>("ppe.solver", MPS_FIELD(solver.ppe_solver), {{"cg", PpeSolver::cg}},
-                              "linear solver of the PPE"),
+      choice<Case, PpeSolver>(
+          "ppe.solver", MPS_FIELD(solver.ppe_solver),
+          {{"auto", PpeSolver::automatic}, {"cg", PpeSolver::cg}, {"petsc", PpeSolver::petsc}},
+          "linear solver of the PPE: cg (our preconditioned CG, one process), petsc (PETSc's "
+          "KSP with ppe.petsc_options, any number of MPI ranks; builds with MPS_ENABLE_MPI), "
+          "auto (cg on one process, petsc on several)"),
+      text<Case>("ppe.petsc_options", MPS_FIELD(distributed.petsc_options),
+                 "PETSc options of the solve with ppe.solver = petsc, as on PETSc's command line "
+                 "(ppe.preconditioner does not apply to it); the default is CG with hypre's "
+                 "BoomerAMG, smoothed symmetrically"),
       choice<Case, Preconditioner>(
           "ppe.preconditioner", MPS_FIELD(solver.preconditioner),
           {{"none", Preconditioner::none},
@@ -182,6 +190,15 @@ std::vector<P> ppe_params() {
           .ge(1),
       boolean<Case>("ppe.warm_start", MPS_FIELD(solver.ppe_warm_start),
                     "start each solve from the previous pressure (else from zero)"),
+  };
+}
+
+std::vector<P> decomposition_params() {
+  return {
+      real<Case>("decomposition.max_imbalance", MPS_FIELD(distributed.max_imbalance), "",
+                 "with several MPI ranks, the decomposition is rebuilt when the fullest rank "
+                 "holds more than (1 + this) times the mean number of particles")
+          .gt(0),
   };
 }
 
@@ -295,7 +312,8 @@ std::vector<Check<Case>> case_checks() {
 CaseSchema build() {
   CaseSchema s;
   for (auto* part :
-       {simulation_params, fluid_and_physics_params, scheme_params, ppe_params, output_params})
+       {simulation_params, fluid_and_physics_params, scheme_params, ppe_params,
+        decomposition_params, output_params})
     for (auto& p : part()) s.params.push_back(std::move(p));
   s.groups = geometry_groups();
   s.checks = case_checks();

@@ -106,6 +106,31 @@ inline int bits_for(std::uint64_t values) {
   return bits;
 }
 
+template <int D>
+CellGrid<D> grid_around(exec::Backend b, exec::View<const Vec<D>> pos, std::size_t n, Real radius) {
+  CellGrid<D> grid;
+  if (n == 0) {
+    for (int d = 0; d < D; ++d) grid.dims[d] = 1;
+    return grid;
+  }
+  BBox<D> init;
+  init.lo = Vec<D>::filled(std::numeric_limits<Real>::max());
+  init.hi = Vec<D>::filled(std::numeric_limits<Real>::lowest());
+  const BBox<D> box = exec::reduce<BBox<D>>(
+      b, "neighbor_bbox", n,
+      MPS_LAMBDA(std::size_t i)->BBox<D> {
+        BBox<D> r;
+        r.lo = pos[i];
+        r.hi = pos[i];
+        return r;
+      },
+      BBoxMerge<D>{}, init);
+  Vec<D> lo = box.lo, hi = box.hi;
+  for (int d = 0; d < D; ++d)
+    if (hi[d] < lo[d]) lo[d] = hi[d] = 0;  // every coordinate NaN
+  return make_cell_grid<D>(lo, hi, radius, n);
+}
+
 }  // namespace neighbor_detail
 
 template <int D>
@@ -181,28 +206,7 @@ void NeighborSearch<D>::update(ParticleSet<D>& p, Real radius, bool reorder) {
   radius_ = radius;
 
   // 1. Bounding box and grid.
-  CellGrid<D> grid;
-  if (n == 0) {
-    for (int d = 0; d < D; ++d) grid.dims[d] = 1;
-  } else {
-    exec::View<const Vec<D>> pos0 = p.pos.cview();
-    BBox<D> init;
-    init.lo = Vec<D>::filled(std::numeric_limits<Real>::max());
-    init.hi = Vec<D>::filled(std::numeric_limits<Real>::lowest());
-    const BBox<D> box = exec::reduce<BBox<D>>(
-        b, "neighbor_bbox", n,
-        MPS_LAMBDA(std::size_t i)->BBox<D> {
-          BBox<D> r;
-          r.lo = pos0[i];
-          r.hi = pos0[i];
-          return r;
-        },
-        BBoxMerge<D>{}, init);
-    Vec<D> lo = box.lo, hi = box.hi;
-    for (int d = 0; d < D; ++d)
-      if (hi[d] < lo[d]) lo[d] = hi[d] = 0;  // every coordinate NaN
-    grid = make_cell_grid<D>(lo, hi, radius, n);
-  }
+  const CellGrid<D> grid = grid_around(b, p.pos.cview(), n, radius);
   grid_ = grid;
   const std::uint32_t ncells = grid.num_cells();
 
@@ -286,6 +290,28 @@ void NeighborSearch<D>::update(ParticleSet<D>& p, Real radius, bool reorder) {
   }
 }
 
+template <int D>
+void sort_into_cell_order(ParticleSet<D>& p, Real radius) {
+  const exec::Backend b = p.backend();
+  const std::size_t n = p.size();
+  if (n < 2) return;
+  const CellGrid<D> grid = neighbor_detail::grid_around(b, p.pos.cview(), n, radius);
+  exec::Buffer<std::uint32_t> keys(b, n);
+  exec::Buffer<Index> order(b, n);
+  exec::View<std::uint32_t> k = keys.view();
+  exec::View<Index> o = order.view();
+  exec::View<const Vec<D>> pos = p.pos.cview();
+  exec::parallel_for(
+      b, "cell_order_ids", n, MPS_LAMBDA(std::size_t i) {
+        k[i] = grid.cell_id(pos[i]);
+        o[i] = static_cast<Index>(i);
+      });
+  exec::sort_pairs(b, "cell_order_sort", k, o, neighbor_detail::bits_for(grid.num_cells()));
+  p.permute(order.cview());
+}
+
+template void sort_into_cell_order<2>(ParticleSet<2>&, Real);
+template void sort_into_cell_order<3>(ParticleSet<3>&, Real);
 template CellGrid<2> make_cell_grid<2>(const Vec<2>&, const Vec<2>&, Real, std::size_t);
 template CellGrid<3> make_cell_grid<3>(const Vec<3>&, const Vec<3>&, Real, std::size_t);
 template class NeighborSearch<2>;

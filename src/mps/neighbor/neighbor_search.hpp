@@ -59,4 +59,11 @@ class NeighborSearch {
 template <int D>
 CellGrid<D> make_cell_grid(const Vec<D>& lo, const Vec<D>& hi, Real radius, std::size_t n);
 
+/// Permutes every field of p into the cell order of a grid of cells >= radius
+/// (what update() with reorder does, without building lists). A rank of a
+/// domain decomposition sorts its owned particles so, before it appends the
+/// ghosts, which must stay behind them.
+template <int D>
+void sort_into_cell_order(ParticleSet<D>& p, Real radius);
+
 }  // namespace mps

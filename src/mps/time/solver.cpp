@@ -70,14 +70,13 @@ struct MeanAcc {
 };
 
 template <int D>
-Real mean_pnd_error(exec::Backend b, ParticleView<D> p, Real n0) {
+MeanAcc pnd_error_sums(exec::Backend b, ParticleView<D> p, Real n0) {
   using Acc = MeanAcc;
-  const Acc a = exec::reduce_sum<Acc>(
+  return exec::reduce_sum<Acc>(
       b, "pnd_error", p.n, MPS_LAMBDA(std::size_t i) {
         if (!p.is_fluid(i) || p.surface[i] != 0) return Acc{};
         return Acc{std::fabs(p.pnd[i] - n0) / n0, Real(1)};
       });
-  return a.count > 0 ? a.sum / a.count : Real(0);
 }
 
 template <int D>
@@ -113,6 +112,15 @@ void zero_pressure(exec::Backend b, ParticleView<D> p) {
       b, "pressure_zero", p.n, MPS_LAMBDA(std::size_t i) { p.pressure[i] = 0; });
 }
 
+/// g[i] = first + i for the owned particles (nvcc: no extended lambda in a
+/// private member function).
+inline void number_rows(exec::Backend b, std::size_t n, std::int64_t first,
+                        exec::View<std::int64_t> g) {
+  exec::parallel_for(
+      b, "ppe_global_index", n,
+      MPS_LAMBDA(std::size_t i) { g[i] = first + static_cast<std::int64_t>(i); });
+}
+
 template <int D>
 Vec<D> to_vec(const std::array<Real, 3>& a) {
   Vec<D> v;
@@ -138,18 +146,27 @@ Solver<D>::Solver(const SolverParams& params, ParticleSet<D>& particles, double 
       real_scratch_(particles.backend()),
       flag_scratch_(particles.backend()),
       search_pos_(particles.backend()),
+      global_index_(particles.backend()),
       time_(start_time),
       step_(start_step) {}
 
 template <int D>
 void Solver<D>::initialize(bool fresh_history) {
-  neighbors_.update(particles_, constants_.re_max, true);
+  if (exchange_) {
+    sort_into_cell_order(particles_, constants_.re_max);
+    exchange_->add_ghosts(particles_, constants_.re_max);
+    neighbors_.update(particles_, constants_.re_max, false);
+  } else {
+    neighbors_.update(particles_, constants_.re_max, true);
+  }
   exec::deep_copy(search_pos_, particles_.pos);
-  ParticleView<D> p = particles_.view();
+  ParticleView<D> p = owned_view();
   ops::compute_pnd(backend_, p, neighbors_.list(), constants_.re_pnd, p.pnd);
+  refresh(particles_.pnd);
   if (fresh_history) detail::start_pnd_history(backend_, p);
   ops::detect_free_surface(backend_, p, neighbors_.list(), params_, constants_);
-  max_speed_ = std::sqrt(detail::speed_sums(backend_, p).max2);
+  refresh(particles_.surface);
+  max_speed_ = std::sqrt(global_max(detail::speed_sums(backend_, p).max2));
 }
 
 template <int D>
@@ -199,29 +216,35 @@ StepReport Solver<D>::step() {
     throw DivergenceError(msg, step_, time_);
   }
   StepReport rep;
-  const std::size_t n0 = particles_.size();
-  vec_scratch_.resize(n0);
+  vec_scratch_.resize(particles_.size());
 
   // Explicit part on the list of the previous search (the positions have
   // moved only by the pressure correction since, O(dt^2)).
-  ops::explicit_acceleration(b, particles_.view(), neighbors_.list(), params_, constants_,
+  ops::explicit_acceleration(b, owned_view(), neighbors_.list(), params_, constants_,
                              vec_scratch_.view());
-  ops::predict(b, particles_.view(), vec_scratch_.cview(), dt);
+  ops::predict(b, owned_view(), vec_scratch_.cview(), dt);
+  if (exchange_) particles_.resize(exchange_->owned());  // the ghosts are rebuilt at r*
 
   rep.removed_particles = remove_escaped();
 
-  neighbors_.update(particles_, constants_.re_max, true);
+  search();
   exec::deep_copy(search_pos_, particles_.pos);  // for checkpoints (restore())
   const NeighborList nl = neighbors_.list();
   const std::size_t n = particles_.size();
   vec_scratch_.resize(n);
   real_scratch_.resize(n);
   flag_scratch_.resize(n);
-  ParticleView<D> p = particles_.view();
+  ParticleView<D> p = owned_view();
 
-  rep.collisions = ops::collide(b, p, nl, params_, constants_, dt, vec_scratch_.view());
+  rep.collisions = static_cast<std::size_t>(
+      global_sum(double(ops::collide(b, p, nl, params_, constants_, dt, vec_scratch_.view()))));
+  refresh(particles_.pos);
+  refresh(particles_.vel);
   ops::compute_pnd(b, p, nl, constants_.re_pnd, p.pnd);
-  rep.surface_particles = ops::detect_free_surface(b, p, nl, params_, constants_);
+  refresh(particles_.pnd);
+  rep.surface_particles = static_cast<std::size_t>(
+      global_sum(double(ops::detect_free_surface(b, p, nl, params_, constants_))));
+  refresh(particles_.surface);
 
   system_.assemble(p, nl, params_, constants_, dt);
   if (!params_.ppe_warm_start) detail::zero_pressure(b, p);
@@ -231,13 +254,21 @@ StepReport Solver<D>::step() {
   rep.ppe_converged = solve.converged;
   consecutive_ppe_failures_ = solve.converged ? 0 : consecutive_ppe_failures_ + 1;
   detail::clamp_pressure(b, p);
+  refresh(particles_.pressure);
 
   ops::minimum_pressure(b, p, nl, constants_, real_scratch_.view());
-  rep.gradient_fallbacks =
-      ops::pressure_gradient(b, p, nl, params_, constants_, real_scratch_.cview(),
-                             vec_scratch_.view(), flag_scratch_.view());
+  rep.gradient_fallbacks = static_cast<std::size_t>(global_sum(
+      double(ops::pressure_gradient(b, p, nl, params_, constants_, real_scratch_.cview(),
+                                    vec_scratch_.view(), flag_scratch_.view()))));
   ops::correct(b, p, vec_scratch_.cview(), params_.density, dt);
-  rep.mean_pnd_error = detail::mean_pnd_error(b, p, constants_.n0_pnd);
+  refresh(particles_.pos);
+  refresh(particles_.vel);
+  {
+    const detail::MeanAcc e = detail::pnd_error_sums(b, p, constants_.n0_pnd);
+    double sums[2] = {double(e.sum), double(e.count)};
+    if (exchange_) exchange_->sum(sums, 2);
+    rep.mean_pnd_error = sums[1] > 0 ? Real(sums[0] / sums[1]) : Real(0);
+  }
 
   // n^{k+1} for the next step's kondo_koshizuka2011 source term.
   ops::compute_pnd(b, p, nl, constants_.re_pnd, real_scratch_.view());
@@ -254,19 +285,65 @@ StepReport Solver<D>::step() {
                           step_, time_);
 
   const detail::SpeedSums speeds = detail::speed_sums(b, p);
-  max_speed_ = std::sqrt(speeds.max2);
+  double sums[2] = {double(speeds.sum2), double(p.n)};
+  if (exchange_) exchange_->sum(sums, 2);
+  max_speed_ = std::sqrt(global_max(speeds.max2));
   rep.step = step_;
   rep.time = time_;
   rep.dt = dt;
-  rep.particles = n;
+  rep.particles = static_cast<std::size_t>(sums[1]);
   rep.max_speed = max_speed_;
-  rep.kinetic_energy = Real(0.5) * constants_.particle_mass * speeds.sum2;
+  rep.kinetic_energy = Real(0.5) * constants_.particle_mass * Real(sums[0]);
   return rep;
+}
+
+template <int D>
+void Solver<D>::search() {
+  if (!exchange_) {
+    neighbors_.update(particles_, constants_.re_max, true);
+    return;
+  }
+  // Owned particles into cell order before the ghosts are appended behind
+  // them: the kernels run on [0, owned()) and the ghosts must stay there.
+  exchange_->migrate(particles_);
+  sort_into_cell_order(particles_, constants_.re_max);
+  exchange_->add_ghosts(particles_, constants_.re_max);
+  neighbors_.update(particles_, constants_.re_max, false);
+}
+
+template <int D>
+ParticleView<D> Solver<D>::owned_view() {
+  ParticleView<D> v = particles_.view();
+  v.n = owned();
+  return v;
+}
+
+template <int D>
+double Solver<D>::global_sum(double v) {
+  if (exchange_) exchange_->sum(&v, 1);
+  return v;
+}
+
+template <int D>
+double Solver<D>::global_max(double v) {
+  if (exchange_) exchange_->max(&v, 1);
+  return v;
 }
 
 template <int D>
 ppe::SolveResult Solver<D>::solve_pressure(ParticleView<D> p) {
   const ppe::CsrView a = system_.matrix().view();
+  if (external_) {
+    // The outside solver numbers unknowns globally: rank by rank, owned
+    // particles in order; a ghost column takes its owner's number.
+    const std::size_t n = particles_.size();
+    global_index_.resize(n);
+    const std::int64_t first = exchange_ ? exchange_->first_global_index() : 0;
+    detail::number_rows(backend_, p.n, first, global_index_.view());
+    refresh(global_index_);
+    return external_->solve(a, global_index_.cview(), first, system_.rhs(), p.pressure,
+                            params_.ppe_tolerance, params_.ppe_max_iterations);
+  }
   if (params_.preconditioner == Preconditioner::multigrid) {
     // Aggregates from the particles' cells; a grid that breaks the
     // multigrid's contract (it cannot with cells >= re_laplacian) falls
@@ -286,36 +363,42 @@ ppe::SolveResult Solver<D>::solve_pressure(ParticleView<D> p) {
 
 template <int D>
 void Solver<D>::check_state() {
-  const std::size_t bad = detail::first_non_finite(backend_, particles_.view());
-  if (bad < particles_.size()) {
-    const std::int64_t id = exec::read_element(particles_.id, bad);
-    throw DivergenceError(
-        "particle " + std::to_string(id) + " has a non-finite position, velocity or pressure",
-        step_, time_, id);
-  }
+  const ParticleView<D> p = owned_view();
+  const std::size_t bad = detail::first_non_finite(backend_, p);
+  // Every rank must throw, or the others wait for it forever.
+  const double id = global_max(bad < p.n ? double(exec::read_element(particles_.id, bad)) : -1.0);
+  if (id >= 0)
+    throw DivergenceError("particle " + std::to_string(std::int64_t(id)) +
+                              " has a non-finite position, velocity or pressure",
+                          step_, time_, std::int64_t(id));
 }
 
 template <int D>
 std::size_t Solver<D>::remove_escaped() {
-  const std::size_t n = particles_.size();
+  const std::size_t n = particles_.size();  // owned only: no ghosts here
   flag_scratch_.resize(n);
-  const std::size_t escaped =
+  const std::size_t local =
       detail::mark_escaped(backend_, particles_.view(), detail::to_vec<D>(params_.domain_min),
                            detail::to_vec<D>(params_.domain_max), flag_scratch_.view());
+  const std::size_t escaped = static_cast<std::size_t>(global_sum(double(local)));
   if (escaped == 0) return 0;
   if (params_.out_of_domain == OutOfDomain::error) {
-    std::int64_t id = -1;
-    const std::vector<std::uint8_t> keep = exec::to_host_vector(flag_scratch_);
-    for (std::size_t i = 0; i < n; ++i)
-      if (keep[i] == 0) {
-        id = exec::read_element(particles_.id, i);
-        break;
-      }
+    double first = -1;
+    if (local > 0) {
+      const std::vector<std::uint8_t> keep = exec::to_host_vector(flag_scratch_);
+      for (std::size_t i = 0; i < n; ++i)
+        if (keep[i] == 0) {
+          first = double(exec::read_element(particles_.id, i));
+          break;
+        }
+    }
+    // The largest first id over the ranks, so that every rank names the same.
+    const std::int64_t id = std::int64_t(global_max(first));
     throw DivergenceError(
         std::to_string(escaped) + " particle(s) left the domain, first id " + std::to_string(id),
         step_, time_, id);
   }
-  particles_.compact(flag_scratch_.cview());
+  if (local > 0) particles_.compact(flag_scratch_.cview());
   return escaped;
 }
 

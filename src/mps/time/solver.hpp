@@ -10,9 +10,11 @@
 #include "mps/core/scheme_constants.hpp"
 #include "mps/neighbor/neighbor_search.hpp"
 #include "mps/ppe/aggregation_grid.hpp"
+#include "mps/ppe/external_solver.hpp"
 #include "mps/ppe/multigrid.hpp"
 #include "mps/ppe/pcg.hpp"
 #include "mps/ppe/pressure_system.hpp"
+#include "mps/time/domain_exchange.hpp"
 #include "mps/time/step_report.hpp"
 
 namespace mps {
@@ -35,6 +37,18 @@ class Solver {
   /// Neighbour search and PND at t0. With fresh_history the PND history of
   /// kondo_koshizuka2011 starts at the current PND (a restart keeps its own).
   void initialize(bool fresh_history = true);
+
+  /// Runs on one subdomain of a decomposition (ex: particles then holds
+  /// this rank's owned particles; ghosts are added) and/or solves the PPE
+  /// with an outside solver instead of PcgSolver. Both must outlive the
+  /// solver; null means serial, or our own PCG. Call before initialize().
+  void set_distribution(DomainExchange<D>* ex, ppe::ExternalSolver* external) {
+    exchange_ = ex;
+    external_ = external;
+  }
+
+  /// Particles this rank owns (all of them when serial); the ghosts follow.
+  std::size_t owned() const { return exchange_ ? exchange_->owned() : particles_.size(); }
 
   StepReport step();
 
@@ -68,6 +82,14 @@ class Solver {
   void check_state();
   ppe::SolveResult solve_pressure(ParticleView<D> p);
   std::size_t remove_escaped();
+  void search();
+  ParticleView<D> owned_view();
+  template <class T>
+  void refresh(exec::Buffer<T>& f) {
+    if (exchange_) exchange_->refresh(f);
+  }
+  double global_sum(double v);
+  double global_max(double v);
 
   SolverParams params_;
   SchemeConstants constants_;
@@ -82,6 +104,9 @@ class Solver {
   exec::Buffer<Real> real_scratch_;
   exec::Buffer<std::uint8_t> flag_scratch_;
   exec::Buffer<Vec<D>> search_pos_;
+  exec::Buffer<std::int64_t> global_index_;  ///< PPE row of each particle, for external_
+  DomainExchange<D>* exchange_ = nullptr;
+  ppe::ExternalSolver* external_ = nullptr;
   double time_ = 0;
   long step_ = 0;
   int consecutive_ppe_failures_ = 0;
