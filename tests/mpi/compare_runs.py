@@ -43,7 +43,8 @@ def main():
     ok = True
     report = {"reference": a.reference, "run": a.run, "time": t1,
               "particles": [int(id0.size), int(id1.size)]}
-    if abs(t0 - t1) > 1e-12 or id0.size != id1.size or not np.array_equal(id0, id1):
+    # dt follows the largest speed, which differs in the last digits: 1e-9 t.
+    if abs(t0 - t1) > 1e-9 * max(abs(t0), 1e-30) or id0.size != id1.size or not np.array_equal(id0, id1):
         print(f"FAIL: frames differ: t = {t0} / {t1}, {id0.size} / {id1.size} particles, "
               f"{np.setdiff1d(id0, id1).size} ids missing, {np.setdiff1d(id1, id0).size} extra")
         return 1

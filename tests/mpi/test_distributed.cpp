@@ -166,7 +166,9 @@ TEST(Exchange, MigrationNeverLosesOrDuplicatesAParticle) {
       for (std::size_t k = 0; k < ids.size(); ++k) ASSERT_EQ(ids[k], std::int64_t(k));
     }
   }
-  if (world_size() > 1) EXPECT_GE(ex.volume().rebalances, 1u);
+  if (world_size() > 1) {
+    EXPECT_GE(ex.volume().rebalances, 1u);
+  }
 }
 
 TEST(Exchange, GatherPutsEveryParticleOnRankZeroInIdOrder) {
