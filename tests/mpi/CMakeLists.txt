@@ -35,3 +35,9 @@ foreach(run ${mps_mpi_runs})
   set_tests_properties(mpi_${name} PROPERTIES
     ENVIRONMENT "${mps_mpi_env}" LABELS mpi TIMEOUT 900 RUN_SERIAL TRUE)
 endforeach()
+
+add_test(NAME mpi_exit_codes
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_exit_codes.sh $<TARGET_FILE:mps> ${MPIEXEC_EXECUTABLE}
+          ${PROJECT_SOURCE_DIR}/tests/data ${CMAKE_CURRENT_BINARY_DIR}/exit_codes)
+set_tests_properties(mpi_exit_codes PROPERTIES
+  ENVIRONMENT "${mps_mpi_env}" LABELS mpi TIMEOUT 600 RUN_SERIAL TRUE)

@@ -5,7 +5,8 @@
 namespace mps::app {
 
 void write_run_summary(const Case& c, const std::array<std::size_t, 3>& kinds, const RunTotals& t,
-                       exec::Backend backend, const std::string& path) {
+                       exec::Backend backend, const std::string& path, int ranks,
+                       std::vector<std::pair<std::string, double>> distributed) {
   RunSummary s;
   s.case_name = c.name;
   s.status = t.status;
@@ -22,6 +23,8 @@ void write_run_summary(const Case& c, const std::array<std::size_t, 3>& kinds, c
   s.precision = sizeof(Real) == 8 ? "double" : "single";
   s.ppe_iterations = t.ppe_iterations;
   if (t.wall_s > 0) s.particle_steps_per_second = double(t.particle_steps) / t.wall_s;
+  s.ranks = ranks;
+  s.distributed = std::move(distributed);
   s.finalize();
   write_summary_json(s, path);
 }

@@ -3,6 +3,8 @@
 #include <array>
 #include <cstddef>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "mps/exec/space.hpp"
 #include "mps/io/case.hpp"
@@ -24,7 +26,10 @@ struct RunTotals {
   }
 };
 
+/// distributed: the decomposition's figures of a run on several ranks
+/// (empty on one process).
 void write_run_summary(const Case& c, const std::array<std::size_t, 3>& kinds, const RunTotals& t,
-                       exec::Backend backend, const std::string& path);
+                       exec::Backend backend, const std::string& path, int ranks = 1,
+                       std::vector<std::pair<std::string, double>> distributed = {});
 
 }  // namespace mps::app

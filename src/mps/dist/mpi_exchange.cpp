@@ -1,6 +1,8 @@
 #include "mps/dist/mpi_exchange.hpp"
 
 #include <algorithm>
+
+#include "mps/exec/timers.hpp"
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -75,6 +77,7 @@ std::vector<ParticleRecord<D>> MpiExchange<D>::exchange(
 template <int D>
 void MpiExchange<D>::migrate(ParticleSet<D>& p) {
   const std::size_t n = p.size();
+  const exec::ScopedTimer timer(exec::Backend::host, "mpi_migrate", n);
   double load[2] = {double(n), double(n)};
   MPI_Allreduce(MPI_IN_PLACE, &load[0], 1, MPI_DOUBLE, MPI_MAX, comm_);
   MPI_Allreduce(MPI_IN_PLACE, &load[1], 1, MPI_DOUBLE, MPI_SUM, comm_);
@@ -121,6 +124,7 @@ void MpiExchange<D>::migrate(ParticleSet<D>& p) {
 template <int D>
 void MpiExchange<D>::add_ghosts(ParticleSet<D>& p, Real width) {
   owned_ = p.size();
+  const exec::ScopedTimer timer(exec::Backend::host, "mpi_ghosts", owned_);
   std::vector<std::vector<std::uint32_t>> send(static_cast<std::size_t>(size_));
   std::vector<int> near;
   for (std::size_t i = 0; i < owned_; ++i) {
@@ -159,6 +163,7 @@ void MpiExchange<D>::refresh_bytes(void* data, std::size_t elem, std::size_t siz
     throw std::logic_error("MpiExchange::refresh: a field of " + std::to_string(size) +
                            " entries, but " + std::to_string(owned_ + ghost_count_) +
                            " particles");
+  const exec::ScopedTimer timer(exec::Backend::host, "mpi_refresh", ghost_count_);
   std::size_t total = 0;
   for (const Peer& q : peers_) total += q.send.size();
   send_buffer_.resize(total * elem);
@@ -226,6 +231,41 @@ void MpiExchange<D>::gather(const ParticleSet<D>& p, std::size_t n, ParticleSet<
   std::stable_sort(all.begin(), all.end(),
                    [](const ParticleRecord<D>& a, const ParticleRecord<D>& b) { return a.id < b.id; });
   append(out, all.data(), all.size());
+}
+
+template <int D>
+ExchangeSummary MpiExchange<D>::summary() {
+  const double mine[] = {double(owned_),
+                         double(ghost_count_),
+                         double(peers_.size()),
+                         double(volume_.migrate_bytes),
+                         double(volume_.ghost_bytes),
+                         double(volume_.refresh_bytes),
+                         double(volume_.messages)};
+  constexpr int k = int(sizeof mine / sizeof mine[0]);
+  double sum[k], max[k], min[k];
+  MPI_Allreduce(mine, sum, k, MPI_DOUBLE, MPI_SUM, comm_);
+  MPI_Allreduce(mine, max, k, MPI_DOUBLE, MPI_MAX, comm_);
+  MPI_Allreduce(mine, min, k, MPI_DOUBLE, MPI_MIN, comm_);
+  ExchangeSummary s;
+  s.ranks = size_;
+  s.owned_min = min[0];
+  s.owned_mean = sum[0] / size_;
+  s.owned_max = max[0];
+  s.ghosts_mean = sum[1] / size_;
+  s.ghosts_max = max[1];
+  s.peers_mean = sum[2] / size_;
+  s.peers_max = max[2];
+  s.migrate_bytes_mean = sum[3] / size_;
+  s.migrate_bytes_max = max[3];
+  s.ghost_bytes_mean = sum[4] / size_;
+  s.ghost_bytes_max = max[4];
+  s.refresh_bytes_mean = sum[5] / size_;
+  s.refresh_bytes_max = max[5];
+  s.messages_mean = sum[6] / size_;
+  s.messages_max = max[6];
+  s.rebalances = double(volume_.rebalances);  // the same on every rank
+  return s;
 }
 
 template class MpiExchange<2>;

@@ -48,6 +48,7 @@ class MpiExchange final : public DomainExchange<D> {
   void sum(double* v, int n) override;
   void max(double* v, int n) override;
   void gather(const ParticleSet<D>& p, std::size_t n, ParticleSet<D>& out) override;
+  ExchangeSummary summary() override;
 
   std::size_t ghosts() const { return ghost_count_; }
   /// Ranks this one exchanges ghosts with.

@@ -1,6 +1,8 @@
 #include "mps/dist/petsc_solver.hpp"
 
 #include <algorithm>
+
+#include "mps/exec/timers.hpp"
 #include <cctype>
 #include <cmath>
 #include <string>
@@ -67,6 +69,7 @@ ppe::SolveResult PetscSolver::solve(ppe::CsrView a, exec::View<const std::int64_
                                     std::int64_t first_row, exec::View<const Real> b, exec::View<Real> x, Real tolerance,
                                     int max_iterations) {
   const PetscInt m = static_cast<PetscInt>(a.rows);
+  const exec::ScopedTimer timer(exec::Backend::host, "ppe_petsc", a.rows);
   long long rows = m;
   MPI_Allreduce(MPI_IN_PLACE, &rows, 1, MPI_LONG_LONG, MPI_SUM, comm_);
   const long long first = first_row;

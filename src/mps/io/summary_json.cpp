@@ -29,7 +29,7 @@ void write_summary_json(const RunSummary& s, const std::string& path) {
                        {"calls", k.calls},
                        {"items", k.items},
                        {"fraction", kernel_total > 0 ? k.seconds / kernel_total : 0.0}});
-  const json j = {
+  json j = {
       {"case", s.case_name},
       {"status", s.status},
       {"particles",
@@ -50,7 +50,13 @@ void write_summary_json(const RunSummary& s, const std::string& path) {
       {"ppe",
        {{"iterations", s.ppe_iterations}, {"iterations_per_step", s.ppe_iterations_per_step}}},
       {"kernel_times", kernels},
+      {"ranks", s.ranks},
   };
+  if (!s.distributed.empty()) {
+    json d = json::object();
+    for (const auto& [key, value] : s.distributed) d[key] = value;
+    j["distributed"] = d;
+  }
   io::write_file_atomic(path, j.dump(2) + "\n");
 }
 

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mps/exec/timers.hpp"
@@ -22,7 +23,10 @@ struct RunSummary {
   std::string device;               ///< CPU or GPU description
   std::string precision;            ///< "double" or "single"
   std::int64_t ppe_iterations = 0;  ///< summed over all steps
-  std::vector<exec::TimerEntry> kernel_times;
+  std::vector<exec::TimerEntry> kernel_times;  ///< of rank 0 in a run on several
+  int ranks = 1;                               ///< MPI ranks
+  /// Runs on several ranks: the decomposition's figures ("distributed").
+  std::vector<std::pair<std::string, double>> distributed;
 
   // Derived by finalize() when left at 0.
   double particle_steps_per_second = 0;

@@ -15,6 +15,20 @@
 
 namespace mps {
 
+/// The decomposition's state and traffic over all ranks: counts now, and
+/// what each rank sent since the start (mean and largest over ranks).
+struct ExchangeSummary {
+  int ranks = 1;
+  double owned_min = 0, owned_mean = 0, owned_max = 0;
+  double ghosts_mean = 0, ghosts_max = 0;
+  double peers_mean = 0, peers_max = 0;  ///< ranks exchanged with
+  double migrate_bytes_mean = 0, migrate_bytes_max = 0;
+  double ghost_bytes_mean = 0, ghost_bytes_max = 0;
+  double refresh_bytes_mean = 0, refresh_bytes_max = 0;
+  double messages_mean = 0, messages_max = 0;
+  double rebalances = 0;
+};
+
 template <int D>
 class DomainExchange {
  public:
@@ -48,6 +62,9 @@ class DomainExchange {
   /// In-place reductions over all ranks.
   virtual void sum(double* v, int n) = 0;
   virtual void max(double* v, int n) = 0;
+
+  /// Collective.
+  virtual ExchangeSummary summary() = 0;
 
   /// The first n particles of p from every rank, sorted by id, into out on
   /// rank 0 (out is left empty elsewhere). Collective.
