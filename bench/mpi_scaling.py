@@ -9,7 +9,8 @@ sent per rank and step) and writes them as JSON.
 
 The projection to 8, 64 and 512 ranks uses only measured per-rank figures
 and a stated network model (docs/distributed.md):
-  t_step(P) = t_particle * N/P                       (compute, measured on 1 rank)
+  t_step(P) = t_particle * N/P * (1 + f_search * ghosts / (N/P))
+              (compute, measured on 1 rank; f_search: its neighbour-search share)
             + our halo: messages * latency + bytes / bandwidth   (measured per ghost)
             + the PPE's halo: per CG iteration one SpMV exchange and a V-cycle
               of 3 exchanges on each of L = log8(N/P / 500) levels, 8 bytes
@@ -60,6 +61,8 @@ def run(mps, mpiexec, np_, out, spacing, depth_factor, steps):
         "ppe_iterations_per_step": s["ppe"]["iterations_per_step"],
         "ppe_seconds_per_step_rank0": kernels.get("ppe_petsc", 0.0) / max(s["steps"], 1),
         "comm_seconds_per_step_rank0": comm / max(s["steps"], 1),
+        "search_fraction": sum(v for k, v in kernels.items() if k.startswith("neighbor_")) /
+        max(sum(kernels.values()), 1e-30),
         "owned_mean": d.get("owned_mean", n), "owned_max": d.get("owned_max", n),
         "ghosts_mean": d.get("ghosts_mean", 0.0), "ghosts_max": d.get("ghosts_max", 0.0),
         "peers_max": d.get("peers_max", 0.0),
@@ -88,7 +91,8 @@ def project(base, top, model, targets, n_total_fn, dim=3):
         local = n / p
         ghosts = g * local ** ((dim - 1) / dim)
         peers = min(p - 1, 26)  # an ORB box in 3D touches at most ~26 others
-        t_comp = t_particle * local
+        # The neighbour search also runs over the ghosts.
+        t_comp = t_particle * local * (1 + base["search_fraction"] * ghosts / local)
         t_halo = peers * msgs_per_peer * model["latency_s"] + \
             ghosts * bytes_per_ghost / model["bandwidth_Bps"]
         levels = max(1.0, math.log(max(local / 500.0, 1.0), 8))
@@ -97,7 +101,7 @@ def project(base, top, model, targets, n_total_fn, dim=3):
         t_ppe = ppe_msgs * model["latency_s"] + ppe_bytes / model["bandwidth_Bps"]
         t_red = (2 * iters + 12) * model["latency_s"] * math.log2(max(p, 2))
         t = t_comp + t_halo + t_ppe + t_red
-        t1 = t_particle * n
+        t1 = t_particle * n  # one rank: no ghosts
         out.append({"ranks": p, "particles": n, "particles_per_rank": local,
                     "ghosts_per_rank": ghosts,
                     "bytes_per_step_per_rank": ghosts * bytes_per_ghost + ppe_bytes,
