@@ -179,10 +179,10 @@ TEST(CaseResolved, RoundTripWithOverrides) {
 TEST(CaseResolved, WritesEveryKey) {
   test::CaseFiles f;
   const std::string text = resolved_case_toml(f.read(test::kMinimal2d));
-  for (const char* key :
-       {"dimension = 2", "particle_spacing = 0.01", "name = \"case\"", "re_laplacian = 3.1",
-        "surface_threshold = 0.97", "gravity = [0.0, -9.81]", "solver = \"auto\"", "max_imbalance = 0.1",
-        "format = \"binary\"", "[[geometry.fluid_box]]", "velocity = [0.0, 0.0]"})
+  for (const char* key : {"dimension = 2", "particle_spacing = 0.01", "name = \"case\"",
+                          "re_laplacian = 3.1", "surface_threshold = 0.97",
+                          "gravity = [0.0, -9.81]", "solver = \"auto\"", "max_imbalance = 0.1",
+                          "format = \"binary\"", "[[geometry.fluid_box]]", "velocity = [0.0, 0.0]"})
     EXPECT_THAT(text, HasSubstr(key));
 }
 

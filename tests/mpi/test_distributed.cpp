@@ -65,8 +65,12 @@ void check_orb_balance() {
     EXPECT_LE(std::fabs(count[std::size_t(r)] - double(n) / P), levels) << "rank " << r;
 }
 
-TEST(Orb, EveryRankGetsItsShare2D) { check_orb_balance<2>(); }
-TEST(Orb, EveryRankGetsItsShare3D) { check_orb_balance<3>(); }
+TEST(Orb, EveryRankGetsItsShare2D) {
+  check_orb_balance<2>();
+}
+TEST(Orb, EveryRankGetsItsShare3D) {
+  check_orb_balance<3>();
+}
 
 /// A 2D tank: 30 x 20 water particles plus walls and dummies.
 ParticleSet<2> tank_particles(SolverParams& s) {
@@ -99,8 +103,7 @@ TEST(Exchange, GhostsHoldEveryNeighbourOfEveryOwnedParticle) {
   std::size_t missing = 0;
   for (std::size_t i = 0; i < ex.owned(); ++i)
     for (std::size_t j = 0; j < all.size(); ++j)
-      if (norm(all.pos.data()[j] - mine.pos.data()[i]) < width &&
-          here.count(all.id.data()[j]) == 0)
+      if (norm(all.pos.data()[j] - mine.pos.data()[i]) < width && here.count(all.id.data()[j]) == 0)
         ++missing;
   EXPECT_EQ(missing, 0u);
   if (world_size() > 1) {
@@ -227,7 +230,8 @@ TEST(Petsc, SolvesTheSameSystemAsOurPcgOnAnyNumberOfRanks) {
   exec::Buffer<Real> ref(exec::Backend::host, n);
   ref.fill_zero();
   ppe::PcgSolver pcg(exec::Backend::host);
-  ASSERT_TRUE(pcg.solve(m.view(), t.sys.rhs(), ref.view(), t.sys.inv_diag(), 1e-12, 5000).converged);
+  ASSERT_TRUE(
+      pcg.solve(m.view(), t.sys.rhs(), ref.view(), t.sys.inv_diag(), 1e-12, 5000).converged);
   double scale = 0;
   for (std::size_t i = 0; i < n; ++i) scale = std::fmax(scale, std::fabs(ref.data()[i]));
 
@@ -237,13 +241,15 @@ TEST(Petsc, SolvesTheSameSystemAsOurPcgOnAnyNumberOfRanks) {
   const std::size_t lo = n * std::size_t(me) / std::size_t(P);
   const std::size_t hi = n * std::size_t(me + 1) / std::size_t(P);
   exec::Buffer<Offset> rp(exec::Backend::host, hi - lo + 1);
-  for (std::size_t i = lo; i <= hi; ++i) rp.data()[i - lo] = m.row_ptr.data()[i] - m.row_ptr.data()[lo];
-  ppe::CsrView block{rp.cview(),
-                     exec::View<const Index>{m.col.data() + m.row_ptr.data()[lo],
-                                             std::size_t(m.row_ptr.data()[hi] - m.row_ptr.data()[lo])},
-                     exec::View<const Real>{m.val.data() + m.row_ptr.data()[lo],
-                                            std::size_t(m.row_ptr.data()[hi] - m.row_ptr.data()[lo])},
-                     hi - lo};
+  for (std::size_t i = lo; i <= hi; ++i)
+    rp.data()[i - lo] = m.row_ptr.data()[i] - m.row_ptr.data()[lo];
+  ppe::CsrView block{
+      rp.cview(),
+      exec::View<const Index>{m.col.data() + m.row_ptr.data()[lo],
+                              std::size_t(m.row_ptr.data()[hi] - m.row_ptr.data()[lo])},
+      exec::View<const Real>{m.val.data() + m.row_ptr.data()[lo],
+                             std::size_t(m.row_ptr.data()[hi] - m.row_ptr.data()[lo])},
+      hi - lo};
   exec::Buffer<std::int64_t> identity(exec::Backend::host, n);
   for (std::size_t i = 0; i < n; ++i) identity.data()[i] = std::int64_t(i);
   const exec::View<const Real> b{t.sys.rhs().data() + lo, hi - lo};

@@ -23,7 +23,9 @@ ProcessSession::ProcessSession() {
   g_session = std::make_unique<dist::PetscSession>();
   if (process_rank() != 0) spdlog::set_level(spdlog::level::off);
 }
-ProcessSession::~ProcessSession() { g_session.reset(); }
+ProcessSession::~ProcessSession() {
+  g_session.reset();
+}
 
 int process_rank() {
   int r = 0;
@@ -35,7 +37,9 @@ int process_count() {
   MPI_Comm_size(MPI_COMM_WORLD, &n);
   return n;
 }
-bool mpi_available() { return true; }
+bool mpi_available() {
+  return true;
+}
 int abort_all_if_distributed(int code) {
   if (process_count() > 1) MPI_Abort(MPI_COMM_WORLD, code);
   return code;
@@ -49,11 +53,21 @@ int agree_on(int code) {
 
 ProcessSession::ProcessSession() = default;
 ProcessSession::~ProcessSession() = default;
-int process_rank() { return 0; }
-int process_count() { return 1; }
-bool mpi_available() { return false; }
-int abort_all_if_distributed(int code) { return code; }
-int agree_on(int code) { return code; }
+int process_rank() {
+  return 0;
+}
+int process_count() {
+  return 1;
+}
+bool mpi_available() {
+  return false;
+}
+int abort_all_if_distributed(int code) {
+  return code;
+}
+int agree_on(int code) {
+  return code;
+}
 
 #endif
 
@@ -91,8 +105,8 @@ Distribution<D> make_distribution(const Case& c, const std::string& case_file) {
     }
   }
   if (ranks > 1)
-    d.exchange = std::make_unique<dist::MpiExchange<D>>(MPI_COMM_WORLD,
-                                                        double(c.distributed.max_imbalance));
+    d.exchange =
+        std::make_unique<dist::MpiExchange<D>>(MPI_COMM_WORLD, double(c.distributed.max_imbalance));
 #endif
   return d;
 }

@@ -216,7 +216,8 @@ int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend) {
   Solver<D> solver(c.solver, particles, restart ? ck.time : double(c.start_time),
                    restart ? long(ck.step) : 0L);
   solver.set_distribution(dist.exchange.get(), dist.external.get());
-  if (dist.external) log.info("pressure solve: {} ({})", dist.external->description(), c.distributed.petsc_options);
+  if (dist.external)
+    log.info("pressure solve: {} ({})", dist.external->description(), c.distributed.petsc_options);
   const SchemeConstants& k = solver.constants();
   log.info("scheme: source term {}, gradient {}, surface tension {}",
            c.solver.source_term == SourceTerm::standard ? "standard" : "kondo_koshizuka2011",

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 
-#include "mps/exec/timers.hpp"
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include "mps/exec/timers.hpp"
 
 namespace mps::dist {
 
@@ -53,8 +53,8 @@ std::vector<ParticleRecord<D>> MpiExchange<D>::exchange(
   constexpr int rec = int(sizeof(ParticleRecord<D>));
   recv_counts.assign(std::size_t(size_), 0);
   MPI_Alltoall(send_counts.data(), 1, MPI_INT, recv_counts.data(), 1, MPI_INT, comm_);
-  std::vector<int> sc(static_cast<std::size_t>(size_)), sd(static_cast<std::size_t>(size_)), rc(static_cast<std::size_t>(size_)),
-      rd(static_cast<std::size_t>(size_));
+  std::vector<int> sc(static_cast<std::size_t>(size_)), sd(static_cast<std::size_t>(size_)),
+      rc(static_cast<std::size_t>(size_)), rd(static_cast<std::size_t>(size_));
   long long stotal = 0, rtotal = 0;
   for (int r = 0; r < size_; ++r) {
     sc[r] = send_counts[r] * rec;
@@ -161,8 +161,7 @@ template <int D>
 void MpiExchange<D>::refresh_bytes(void* data, std::size_t elem, std::size_t size) {
   if (size != owned_ + ghost_count_)
     throw std::logic_error("MpiExchange::refresh: a field of " + std::to_string(size) +
-                           " entries, but " + std::to_string(owned_ + ghost_count_) +
-                           " particles");
+                           " entries, but " + std::to_string(owned_ + ghost_count_) + " particles");
   const exec::ScopedTimer timer(exec::Backend::host, "mpi_refresh", ghost_count_);
   std::size_t total = 0;
   for (const Peer& q : peers_) total += q.send.size();
@@ -173,8 +172,8 @@ void MpiExchange<D>::refresh_bytes(void* data, std::size_t elem, std::size_t siz
   for (const Peer& q : peers_) {
     if (q.recv_count == 0) continue;
     req.emplace_back();
-    MPI_Irecv(base + (owned_ + q.recv_first) * elem, int(q.recv_count * elem), MPI_BYTE, q.rank,
-              17, comm_, &req.back());
+    MPI_Irecv(base + (owned_ + q.recv_first) * elem, int(q.recv_count * elem), MPI_BYTE, q.rank, 17,
+              comm_, &req.back());
   }
   std::size_t at = 0;
   for (const Peer& q : peers_) {
@@ -228,8 +227,9 @@ void MpiExchange<D>::gather(const ParticleSet<D>& p, std::size_t n, ParticleSet<
   out.resize(0);
   if (rank_ != 0) return;
   // By id: the order of a one-process run's setup, independent of the ranks.
-  std::stable_sort(all.begin(), all.end(),
-                   [](const ParticleRecord<D>& a, const ParticleRecord<D>& b) { return a.id < b.id; });
+  std::stable_sort(
+      all.begin(), all.end(),
+      [](const ParticleRecord<D>& a, const ParticleRecord<D>& b) { return a.id < b.id; });
   append(out, all.data(), all.size());
 }
 

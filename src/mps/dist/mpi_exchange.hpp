@@ -37,11 +37,11 @@ class MpiExchange final : public DomainExchange<D> {
   void add_ghosts(ParticleSet<D>& p, Real width) override;
   std::size_t owned() const override { return owned_; }
   std::int64_t first_global_index() const override { return first_; }
-  void refresh(exec::Buffer<Vec<D>>& f) override { refresh_bytes(f.data(), sizeof(Vec<D>), f.size()); }
-  void refresh(exec::Buffer<Real>& f) override { refresh_bytes(f.data(), sizeof(Real), f.size()); }
-  void refresh(exec::Buffer<std::uint8_t>& f) override {
-    refresh_bytes(f.data(), 1, f.size());
+  void refresh(exec::Buffer<Vec<D>>& f) override {
+    refresh_bytes(f.data(), sizeof(Vec<D>), f.size());
   }
+  void refresh(exec::Buffer<Real>& f) override { refresh_bytes(f.data(), sizeof(Real), f.size()); }
+  void refresh(exec::Buffer<std::uint8_t>& f) override { refresh_bytes(f.data(), 1, f.size()); }
   void refresh(exec::Buffer<std::int64_t>& f) override {
     refresh_bytes(f.data(), sizeof(std::int64_t), f.size());
   }
@@ -61,8 +61,8 @@ class MpiExchange final : public DomainExchange<D> {
   /// Sends records[send_offsets[r] .. +send_counts[r]) to each rank r and
   /// returns what arrived, in rank order (recv_counts: how many from each).
   std::vector<ParticleRecord<D>> exchange(const std::vector<ParticleRecord<D>>& records,
-                                          const std::vector<int>& send_counts,
-                                          std::uint64_t& bytes, std::vector<int>& recv_counts);
+                                          const std::vector<int>& send_counts, std::uint64_t& bytes,
+                                          std::vector<int>& recv_counts);
   void refresh_bytes(void* data, std::size_t elem, std::size_t size);
   void update_offsets();
 
@@ -77,7 +77,7 @@ class MpiExchange final : public DomainExchange<D> {
   /// particles it receives, and where its own particles landed here.
   struct Peer {
     int rank;
-    std::vector<std::uint32_t> send;  ///< owned indices, in order
+    std::vector<std::uint32_t> send;             ///< owned indices, in order
     std::size_t recv_first = 0, recv_count = 0;  ///< slots after the owned ones
   };
   std::vector<Peer> peers_;

@@ -2,19 +2,20 @@
 
 #include <algorithm>
 
-#include "mps/exec/timers.hpp"
 #include <cctype>
 #include <cmath>
-#include <string>
 #include <stdexcept>
+#include <string>
+#include "mps/exec/timers.hpp"
 
 namespace mps::dist {
 
 namespace {
 
 void check(PetscErrorCode e, const char* what) {
-  if (e != 0) throw std::runtime_error(std::string("PETSc: ") + what + " failed (error " +
-                                       std::to_string(int(e)) + ")");
+  if (e != 0)
+    throw std::runtime_error(std::string("PETSc: ") + what + " failed (error " +
+                             std::to_string(int(e)) + ")");
 }
 
 constexpr const char* kPrefix = "mps_ppe_";
@@ -40,8 +41,12 @@ std::string prefixed(const std::string& options) {
 
 }  // namespace
 
-PetscSession::PetscSession() { check(PetscInitializeNoArguments(), "PetscInitialize"); }
-PetscSession::~PetscSession() { PetscFinalize(); }
+PetscSession::PetscSession() {
+  check(PetscInitializeNoArguments(), "PetscInitialize");
+}
+PetscSession::~PetscSession() {
+  PetscFinalize();
+}
 
 PetscSolver::PetscSolver(MPI_Comm comm, const std::string& options) : comm_(comm) {
   check(PetscOptionsInsertString(nullptr, prefixed(options).c_str()), "reading ppe.petsc_options");
@@ -66,8 +71,8 @@ PetscSolver::~PetscSolver() {
 }
 
 ppe::SolveResult PetscSolver::solve(ppe::CsrView a, exec::View<const std::int64_t> global_index,
-                                    std::int64_t first_row, exec::View<const Real> b, exec::View<Real> x, Real tolerance,
-                                    int max_iterations) {
+                                    std::int64_t first_row, exec::View<const Real> b,
+                                    exec::View<Real> x, Real tolerance, int max_iterations) {
   const PetscInt m = static_cast<PetscInt>(a.rows);
   const exec::ScopedTimer timer(exec::Backend::host, "ppe_petsc", a.rows);
   long long rows = m;
@@ -100,9 +105,9 @@ ppe::SolveResult PetscSolver::solve(ppe::CsrView a, exec::View<const std::int64_
       vals_[std::size_t(k - k0)] = static_cast<PetscScalar>(a.val[k]);
     }
     const PetscInt row = lo + i;
-    check(MatSetValues(A, 1, &row, PetscInt(cols_.size()), cols_.data(), vals_.data(),
-                       INSERT_VALUES),
-          "MatSetValues");
+    check(
+        MatSetValues(A, 1, &row, PetscInt(cols_.size()), cols_.data(), vals_.data(), INSERT_VALUES),
+        "MatSetValues");
   }
   check(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
   check(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");

@@ -29,8 +29,8 @@ class PetscSolver final : public ppe::ExternalSolver {
   PetscSolver& operator=(const PetscSolver&) = delete;
 
   ppe::SolveResult solve(ppe::CsrView a, exec::View<const std::int64_t> global_index,
-                         std::int64_t first_row, exec::View<const Real> b, exec::View<Real> x, Real tolerance,
-                         int max_iterations) override;
+                         std::int64_t first_row, exec::View<const Real> b, exec::View<Real> x,
+                         Real tolerance, int max_iterations) override;
   const char* description() const override { return description_.c_str(); }
 
  private:

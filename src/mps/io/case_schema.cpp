@@ -311,9 +311,8 @@ std::vector<Check<Case>> case_checks() {
 
 CaseSchema build() {
   CaseSchema s;
-  for (auto* part :
-       {simulation_params, fluid_and_physics_params, scheme_params, ppe_params,
-        decomposition_params, output_params})
+  for (auto* part : {simulation_params, fluid_and_physics_params, scheme_params, ppe_params,
+                     decomposition_params, output_params})
     for (auto& p : part()) s.params.push_back(std::move(p));
   s.groups = geometry_groups();
   s.checks = case_checks();

@@ -19,10 +19,10 @@ struct RunSummary {
   double start_time = 0, end_time = 0;  ///< simulated (s)
   double wall_seconds = 0;
   int threads = 1;
-  std::string backend;              ///< "host" or "cuda"
-  std::string device;               ///< CPU or GPU description
-  std::string precision;            ///< "double" or "single"
-  std::int64_t ppe_iterations = 0;  ///< summed over all steps
+  std::string backend;                         ///< "host" or "cuda"
+  std::string device;                          ///< CPU or GPU description
+  std::string precision;                       ///< "double" or "single"
+  std::int64_t ppe_iterations = 0;             ///< summed over all steps
   std::vector<exec::TimerEntry> kernel_times;  ///< of rank 0 in a run on several
   int ranks = 1;                               ///< MPI ranks
   /// Runs on several ranks: the decomposition's figures ("distributed").
