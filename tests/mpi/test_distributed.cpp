@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/ppe_tank.hpp"
 #include "../support/tank.hpp"
 #include "mps/dist/mpi_exchange.hpp"
 #include "mps/dist/petsc_solver.hpp"
@@ -86,12 +87,23 @@ std::vector<std::int64_t> ids_on_root(dist::MpiExchange<2>& ex, const ParticleSe
   return std::vector<std::int64_t>(out.id.data(), out.id.data() + out.size());
 }
 
-TEST(Exchange, GhostsHoldEveryNeighbourOfEveryOwnedParticle) {
+/// The tank spread over the ranks: all particles, and this rank's.
+struct Spread {
   SolverParams s;
-  const ParticleSet<2> all = tank_particles(s);
-  dist::MpiExchange<2> ex(MPI_COMM_WORLD, 0.1);
-  ParticleSet<2> mine(exec::Backend::host);
-  ex.distribute(all, mine);
+  ParticleSet<2> all = tank_particles(s);
+  dist::MpiExchange<2> ex;
+  ParticleSet<2> mine{exec::Backend::host};
+  explicit Spread(double max_imbalance = 0.1) : ex(MPI_COMM_WORLD, max_imbalance) {
+    ex.distribute(all, mine);
+  }
+};
+
+TEST(Exchange, GhostsHoldEveryNeighbourOfEveryOwnedParticle) {
+  Spread t;
+  const SolverParams& s = t.s;
+  const ParticleSet<2>& all = t.all;
+  dist::MpiExchange<2>& ex = t.ex;
+  ParticleSet<2>& mine = t.mine;
   double owned = double(ex.owned());
   MPI_Allreduce(MPI_IN_PLACE, &owned, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
   EXPECT_EQ(owned, double(all.size()));
@@ -113,12 +125,10 @@ TEST(Exchange, GhostsHoldEveryNeighbourOfEveryOwnedParticle) {
 }
 
 TEST(Exchange, RefreshCopiesTheOwnersValuesIntoTheGhosts) {
-  SolverParams s;
-  const ParticleSet<2> all = tank_particles(s);
-  dist::MpiExchange<2> ex(MPI_COMM_WORLD, 0.1);
-  ParticleSet<2> mine(exec::Backend::host);
-  ex.distribute(all, mine);
-  ex.add_ghosts(mine, Real(3.1 * s.particle_spacing));
+  Spread t;
+  dist::MpiExchange<2>& ex = t.ex;
+  ParticleSet<2>& mine = t.mine;
+  ex.add_ghosts(mine, Real(3.1 * t.s.particle_spacing));
   const std::size_t n = mine.size(), own = ex.owned();
   for (std::size_t i = 0; i < n; ++i) {
     const bool o = i < own;
@@ -143,12 +153,10 @@ TEST(Exchange, RefreshCopiesTheOwnersValuesIntoTheGhosts) {
 }
 
 TEST(Exchange, MigrationNeverLosesOrDuplicatesAParticle) {
-  SolverParams s;
-  const ParticleSet<2> all = tank_particles(s);
-  // A tiny imbalance limit, so that the second move also rebalances.
-  dist::MpiExchange<2> ex(MPI_COMM_WORLD, 1e-3);
-  ParticleSet<2> mine(exec::Backend::host);
-  ex.distribute(all, mine);
+  Spread t(1e-3);  // a tiny imbalance limit, so that the second move also rebalances
+  const ParticleSet<2>& all = t.all;
+  dist::MpiExchange<2>& ex = t.ex;
+  ParticleSet<2>& mine = t.mine;
   for (int round = 0; round < 3; ++round) {
     // Deterministic moves of up to 5 l0 (round 1: everything piles up on the left).
     for (std::size_t i = 0; i < mine.size(); ++i) {
@@ -175,11 +183,10 @@ TEST(Exchange, MigrationNeverLosesOrDuplicatesAParticle) {
 }
 
 TEST(Exchange, GatherPutsEveryParticleOnRankZeroInIdOrder) {
-  SolverParams s;
-  const ParticleSet<2> all = tank_particles(s);
-  dist::MpiExchange<2> ex(MPI_COMM_WORLD, 0.1);
-  ParticleSet<2> mine(exec::Backend::host);
-  ex.distribute(all, mine);
+  Spread t;
+  const ParticleSet<2>& all = t.all;
+  dist::MpiExchange<2>& ex = t.ex;
+  ParticleSet<2>& mine = t.mine;
   ex.add_ghosts(mine, Real(0.031));
   ParticleSet<2> out(exec::Backend::host);
   ex.gather(mine, ex.owned(), out);  // the ghosts stay out
@@ -195,36 +202,8 @@ TEST(Exchange, GatherPutsEveryParticleOnRankZeroInIdOrder) {
   }
 }
 
-/// The PPE of a jittered 2D tank, assembled alike on every rank.
-struct TankSystem {
-  SolverParams s;
-  SchemeConstants c;
-  ParticleSet<2> p{exec::Backend::host};
-  NeighborSearch<2> nb{exec::Backend::host};
-  ppe::PressureSystem<2> sys{exec::Backend::host};
-
-  TankSystem() {
-    p = tank_particles(s);
-    c = make_scheme_constants(s);
-    std::mt19937 rng(11);
-    std::uniform_real_distribution<double> u(-0.03, 0.03);
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (p.kind.data()[i] == kind_code(Kind::fluid))
-        for (int d = 0; d < 2; ++d) p.pos.data()[i][d] += Real(u(rng) * s.particle_spacing);
-    nb.update(p, c.re_max, true);
-    ParticleView<2> v = p.view();
-    ops::compute_pnd<2>(exec::Backend::host, v, nb.list(), c.re_pnd, v.pnd);
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      v.pnd_k[i] = v.pnd[i] * Real(0.999);
-      v.pnd_km1[i] = v.pnd[i] * Real(0.998);
-    }
-    ops::detect_free_surface<2>(exec::Backend::host, v, nb.list(), s, c);
-    sys.assemble(v, nb.list(), s, c, Real(5e-4));
-  }
-};
-
 TEST(Petsc, SolvesTheSameSystemAsOurPcgOnAnyNumberOfRanks) {
-  TankSystem t;
+  const test::PpeTank t;  // assembled alike on every rank
   const ppe::CsrMatrix& m = t.sys.matrix();
   const std::size_t n = m.rows;
   exec::Buffer<Real> ref(exec::Backend::host, n);

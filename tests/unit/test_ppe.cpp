@@ -7,7 +7,7 @@
 #include <map>
 #include <random>
 
-#include "../support/tank.hpp"
+#include "../support/ppe_tank.hpp"
 #include "mps/neighbor/neighbor_search.hpp"
 #include "mps/operators/operators.hpp"
 #include "mps/ppe/pcg.hpp"
@@ -17,36 +17,8 @@
 namespace mps {
 namespace {
 
-struct Fixture {
-  SolverParams s;
-  SchemeConstants c;
-  ParticleSet<2> p{exec::Backend::host};
-  NeighborSearch<2> nb{exec::Backend::host};
-  ppe::PressureSystem<2> sys{exec::Backend::host};
-  Real dt = 5e-4;
-
-  explicit Fixture(SourceTerm st) {
-    s.dimension = 2;
-    s.particle_spacing = 0.01;
-    s.source_term = st;
-    p = build_particles<2>(test::water_in_tank({0.3, 0.2, 0}, {0.3, 0.3, 0}), s);
-    c = make_scheme_constants(s);
-    // A random compression so that the source term is not trivial.
-    std::mt19937 rng(11);
-    std::uniform_real_distribution<double> u(-0.03, 0.03);
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (p.kind.data()[i] == kind_code(Kind::fluid))
-        for (int d = 0; d < 2; ++d) p.pos.data()[i][d] += u(rng) * s.particle_spacing;
-    nb.update(p, c.re_max, true);
-    ParticleView<2> v = p.view();
-    ops::compute_pnd<2>(exec::Backend::host, v, nb.list(), c.re_pnd, v.pnd);
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      v.pnd_k[i] = v.pnd[i] * 0.999;
-      v.pnd_km1[i] = v.pnd[i] * 0.998;
-    }
-    ops::detect_free_surface<2>(exec::Backend::host, v, nb.list(), s, c);
-    sys.assemble(v, nb.list(), s, c, dt);
-  }
+struct Fixture : test::PpeTank {
+  explicit Fixture(SourceTerm st) : PpeTank(st) {}
 
   Eigen::SparseMatrix<double> eigen_matrix() const {
     const auto& m = sys.matrix();

@@ -131,6 +131,23 @@ CellGrid<D> grid_around(exec::Backend b, exec::View<const Vec<D>> pos, std::size
   return make_cell_grid<D>(lo, hi, radius, n);
 }
 
+/// keys = the cell of each position, order = 0..n-1, both stably sorted by cell.
+template <int D>
+void sort_by_cell(exec::Backend b, const CellGrid<D>& grid, exec::View<const Vec<D>> pos,
+                  std::size_t n, exec::Buffer<std::uint32_t>& keys_buf,
+                  exec::Buffer<Index>& order_buf, const char* ids_label, const char* sort_label) {
+  keys_buf.resize(n);
+  order_buf.resize(n);
+  exec::View<std::uint32_t> keys = keys_buf.view();
+  exec::View<Index> order = order_buf.view();
+  exec::parallel_for(
+      b, ids_label, n, MPS_LAMBDA(std::size_t i) {
+        keys[i] = grid.cell_id(pos[i]);
+        order[i] = static_cast<Index>(i);
+      });
+  exec::sort_pairs(b, sort_label, keys, order, bits_for(grid.num_cells()));
+}
+
 }  // namespace neighbor_detail
 
 template <int D>
@@ -211,19 +228,7 @@ void NeighborSearch<D>::update(ParticleSet<D>& p, Real radius, bool reorder) {
   const std::uint32_t ncells = grid.num_cells();
 
   // 2. Cell ids, stable sort by cell.
-  keys_.resize(n);
-  order_.resize(n);
-  {
-    exec::View<std::uint32_t> keys = keys_.view();
-    exec::View<Index> order = order_.view();
-    exec::View<const Vec<D>> pos = p.pos.cview();
-    exec::parallel_for(
-        b, "neighbor_cell_ids", n, MPS_LAMBDA(std::size_t i) {
-          keys[i] = grid.cell_id(pos[i]);
-          order[i] = static_cast<Index>(i);
-        });
-    exec::sort_pairs(b, "neighbor_sort", keys, order, bits_for(ncells));
-  }
+  sort_by_cell(b, grid, p.pos.cview(), n, keys_, order_, "neighbor_cell_ids", "neighbor_sort");
 
   // 3. Optional permutation into cell order: afterwards sorted slot k is particle k.
   const bool reordered = reorder && n > 0;
@@ -296,17 +301,10 @@ void sort_into_cell_order(ParticleSet<D>& p, Real radius) {
   const std::size_t n = p.size();
   if (n < 2) return;
   const CellGrid<D> grid = neighbor_detail::grid_around(b, p.pos.cview(), n, radius);
-  exec::Buffer<std::uint32_t> keys(b, n);
-  exec::Buffer<Index> order(b, n);
-  exec::View<std::uint32_t> k = keys.view();
-  exec::View<Index> o = order.view();
-  exec::View<const Vec<D>> pos = p.pos.cview();
-  exec::parallel_for(
-      b, "cell_order_ids", n, MPS_LAMBDA(std::size_t i) {
-        k[i] = grid.cell_id(pos[i]);
-        o[i] = static_cast<Index>(i);
-      });
-  exec::sort_pairs(b, "cell_order_sort", k, o, neighbor_detail::bits_for(grid.num_cells()));
+  exec::Buffer<std::uint32_t> keys(b);
+  exec::Buffer<Index> order(b);
+  neighbor_detail::sort_by_cell(b, grid, p.pos.cview(), n, keys, order, "cell_order_ids",
+                                "cell_order_sort");
   p.permute(order.cview());
 }
 
