@@ -4,7 +4,8 @@ mps_add_gtest(NAME mps_robustness_tests
   SOURCES test_checkpoint.cpp test_divergence.cpp test_bad_input.cpp
   LIBS mps_io
   LABELS robustness)
-target_compile_definitions(mps_robustness_tests PRIVATE MPS_BINARY="$<TARGET_FILE:mps>")
+target_compile_definitions(mps_robustness_tests PRIVATE MPS_BINARY="$<TARGET_FILE:mps>"
+  MPS_BINARY_HAS_MPI=$<BOOL:${MPS_ENABLE_MPI}>)
 add_dependencies(mps_robustness_tests mps)
 
 mps_add_gtest(NAME mps_dam_break_validation

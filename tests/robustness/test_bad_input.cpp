@@ -149,5 +149,19 @@ TEST(BadInputFile, ReadOnlyOutputDirectory) {
   EXPECT_NE(r.output.find("--out"), std::string::npos) << r.output;
 }
 
+TEST(BadInputFile, PetscSolverWithoutMpiBuildIsRefused) {
+#if MPS_BINARY_HAS_MPI
+  GTEST_SKIP() << "this mps is built with MPS_ENABLE_MPI: ppe.solver = petsc is valid";
+#endif
+  test::TempDir dir;
+  const fs::path out = dir.path() / "petsc";
+  const auto r = run_mps({"run", test::data_path("robustness/small_dam.toml"), "--out",
+                          out.string(), "--set", "ppe.solver=\"petsc\""});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("ppe.solver = \"petsc\": this build has no PETSc"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(out)) << "bad input must not create the output directory";
+}
+
 }  // namespace
 }  // namespace mps
