@@ -41,3 +41,10 @@ add_test(NAME mpi_exit_codes
           ${PROJECT_SOURCE_DIR}/tests/data ${CMAKE_CURRENT_BINARY_DIR}/exit_codes)
 set_tests_properties(mpi_exit_codes PROPERTIES
   ENVIRONMENT "${mps_mpi_env}" LABELS mpi TIMEOUT 600 RUN_SERIAL TRUE)
+
+add_test(NAME mpi_restart_on_other_ranks
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.sh $<TARGET_FILE:mps> ${MPIEXEC_EXECUTABLE}
+          ${PROJECT_SOURCE_DIR}/cases/dam_break_2d.toml 0.0028575
+          ${CMAKE_CURRENT_BINARY_DIR}/restart)
+set_tests_properties(mpi_restart_on_other_ranks PROPERTIES
+  ENVIRONMENT "${mps_mpi_env}" LABELS mpi TIMEOUT 600 RUN_SERIAL TRUE)

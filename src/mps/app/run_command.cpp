@@ -163,9 +163,6 @@ int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend) {
   Distribution<D> dist;
   try {
     dist = make_distribution<D>(c, o.case_file);
-    if (dist.exchange && restart)
-      throw CaseError("--restart " + o.restart + ": a restart runs on one process (the " +
-                      "checkpoint of a run on several ranks restarts there)");
     if ((dist.exchange || dist.external) && backend != exec::Backend::host)
       throw CaseError(o.case_file + ": ppe.solver = \"petsc\" and MPI ranks run with " +
                       "--backend host only");
@@ -231,12 +228,15 @@ int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend) {
 
   const std::string& dir = c.output.directory;
   if (restart) {
+    // On several ranks the neighbour lists are rebuilt at the current
+    // positions (no search positions): the restart is not bit-identical.
     exec::Buffer<Vec<D>> search(backend);
-    exec::deep_copy(search, start.search_positions);
+    if (!dist.exchange) exec::deep_copy(search, start.search_positions);
     solver.restore(SolverState{ck.time, long(ck.step), Real(ck.max_speed), int(ck.ppe_failures)},
                    search);
-    if (!ck.has_search_positions)
-      log.warn("the checkpoint has no search positions: the restart is not bit-identical");
+    if (!ck.has_search_positions || dist.exchange)
+      log.warn("{}: the restart is not bit-identical",
+               dist.exchange ? "on several ranks" : "the checkpoint has no search positions");
   } else {
     solver.initialize(true);
   }
