@@ -265,7 +265,7 @@ int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend) {
   // Writes the particles p (the first `owned` on each rank) in the state s
   // (and the loop's own counters). Collective with a decomposition: rank 0
   // writes the gathered particles, without search positions (a restart of
-  // it on one process is then not bit-identical, and says so).
+  // it is then not bit-identical, and says so).
   auto checkpoint = [&](ParticleSet<D>& p, std::size_t owned, const SolverState& s,
                         const exec::Buffer<Vec<D>>& search) {
     io::CheckpointInfo info;
