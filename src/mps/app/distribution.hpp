@@ -39,8 +39,8 @@ struct Distribution {
   std::unique_ptr<DomainExchange<D>> exchange;    ///< null: one process
   std::unique_ptr<ppe::ExternalSolver> external;  ///< null: our PCG
 
-  /// Collective: this rank's share of all (the same full set on every rank)
-  /// into mine (host). Copies all into mine on one process.
+  /// Collective: this rank's share of all (the full set, read on rank 0
+  /// only) into mine (host). Copies all into mine on one process.
   void distribute(const ParticleSet<D>& all, ParticleSet<D>& mine);
 };
 

@@ -161,14 +161,17 @@ int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend) {
   // output directory is touched.
   StartState<D> start;
   Distribution<D> dist;
+  int input = kExitOk;
   try {
     dist = make_distribution<D>(c, o.case_file);
     if ((dist.exchange || dist.external) && backend != exec::Backend::host)
       throw CaseError(o.case_file + ": ppe.solver = \"petsc\" and MPI ranks run with " +
                       "--backend host only");
+    // On several ranks rank 0 alone builds the particles (and hands them
+    // out), so that no other rank ever holds the whole set.
     if (restart)
       load_restart<D>(c, o, start);
-    else
+    else if (!dist.exchange || process_rank() == 0)
       start.particles = build_particles<D>(c.geometry, c.solver);
   } catch (const GeometryError& e) {
     const std::string msg = e.what();
@@ -177,11 +180,12 @@ int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend) {
                     c.geometry.max_particles);
     else
       spdlog::error("{}: geometry: {}", o.case_file, msg);
-    return kExitBadInput;
+    input = kExitBadInput;
   } catch (const CaseError& e) {
     spdlog::error("{}", e.what());
-    return kExitBadInput;
+    input = kExitBadInput;
   }
+  if (agree_on(input) != kExitOk) return kExitBadInput;  // every rank stops on bad input
   std::shared_ptr<spdlog::logger> logger;
   int opened = kExitOk;
   try {

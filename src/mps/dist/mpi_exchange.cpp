@@ -14,6 +14,13 @@ MpiExchange<D>::MpiExchange(MPI_Comm comm, double max_imbalance)
     : comm_(comm), max_imbalance_(max_imbalance) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &size_);
+  MPI_Type_contiguous(int(sizeof(ParticleRecord<D>)), MPI_BYTE, &record_type_);
+  MPI_Type_commit(&record_type_);
+}
+
+template <int D>
+MpiExchange<D>::~MpiExchange() {
+  MPI_Type_free(&record_type_);
 }
 
 template <int D>
@@ -25,52 +32,37 @@ void MpiExchange<D>::update_offsets() {
 
 template <int D>
 void MpiExchange<D>::distribute(const ParticleSet<D>& all, ParticleSet<D>& mine) {
-  // Every rank holds all; each contributes every size_-th point to the
-  // cuts, so that together they count each particle once.
-  const std::size_t n = all.size();
-  std::vector<Vec<D>> share;
-  share.reserve(n / std::size_t(size_) + 1);
-  for (std::size_t i = std::size_t(rank_); i < n; i += std::size_t(size_))
-    share.push_back(all.pos.data()[i]);
-  orb_.build(comm_, share.data(), share.size());
-  std::vector<std::uint32_t> idx;
-  for (std::size_t i = 0; i < n; ++i)
-    if (orb_.owner(all.pos.data()[i]) == rank_) idx.push_back(std::uint32_t(i));
-  std::vector<ParticleRecord<D>> rec;
-  pack(all, idx.data(), idx.size(), rec);
+  // Rank 0's set is the whole one (the others' is ignored): it alone holds
+  // every particle, for the cuts and until each has gone to its owner.
   mine.resize(0);
-  append(mine, rec.data(), rec.size());
-  owned_ = mine.size();
-  ghost_count_ = 0;
-  peers_.clear();
-  update_offsets();
+  if (rank_ == 0) mine.copy_from(all);
+  orb_.build(comm_, mine.pos.data(), mine.size());
+  send_to_owners(mine);
 }
 
 template <int D>
 std::vector<ParticleRecord<D>> MpiExchange<D>::exchange(
     const std::vector<ParticleRecord<D>>& records, const std::vector<int>& send_counts,
     std::uint64_t& bytes, std::vector<int>& recv_counts) {
-  constexpr int rec = int(sizeof(ParticleRecord<D>));
-  recv_counts.assign(std::size_t(size_), 0);
+  recv_counts.assign(static_cast<std::size_t>(size_), 0);
   MPI_Alltoall(send_counts.data(), 1, MPI_INT, recv_counts.data(), 1, MPI_INT, comm_);
-  std::vector<int> sc(static_cast<std::size_t>(size_)), sd(static_cast<std::size_t>(size_)),
-      rc(static_cast<std::size_t>(size_)), rd(static_cast<std::size_t>(size_));
+  // Counts and displacements in records (one MPI datatype each), so that a
+  // rank may send or receive up to 2^31 particles at once.
+  std::vector<int> sd(static_cast<std::size_t>(size_)), rd(static_cast<std::size_t>(size_));
   long long stotal = 0, rtotal = 0;
   for (int r = 0; r < size_; ++r) {
-    sc[r] = send_counts[r] * rec;
-    rc[r] = recv_counts[r] * rec;
-    sd[r] = int(stotal * rec);
-    rd[r] = int(rtotal * rec);
+    sd[r] = int(stotal);
+    rd[r] = int(rtotal);
     stotal += send_counts[r];
     rtotal += recv_counts[r];
     if (send_counts[r] > 0) ++volume_.messages;
   }
-  if ((stotal + 1) * rec > 2147483647LL || (rtotal + 1) * rec > 2147483647LL)
-    throw std::runtime_error("MpiExchange: more than 2 GiB in one exchange");
+  if (stotal > 2147483647LL || rtotal > 2147483647LL)
+    throw std::runtime_error("MpiExchange: more than 2^31 particles in one exchange");
   std::vector<ParticleRecord<D>> out(static_cast<std::size_t>(rtotal));
-  MPI_Alltoallv(records.data(), sc.data(), sd.data(), MPI_BYTE, out.data(), rc.data(), rd.data(),
-                MPI_BYTE, comm_);
-  bytes += std::uint64_t(stotal) * rec;
+  MPI_Alltoallv(records.data(), send_counts.data(), sd.data(), record_type_, out.data(),
+                recv_counts.data(), rd.data(), record_type_, comm_);
+  bytes += std::uint64_t(stotal) * sizeof(ParticleRecord<D>);
   return out;
 }
 
@@ -86,7 +78,12 @@ void MpiExchange<D>::migrate(ParticleSet<D>& p) {
     orb_.build(comm_, p.pos.data(), n);
     ++volume_.rebalances;
   }
+  send_to_owners(p);
+}
 
+template <int D>
+void MpiExchange<D>::send_to_owners(ParticleSet<D>& p) {
+  const std::size_t n = p.size();
   // Who goes where, grouped by destination rank (stable, so deterministic).
   std::vector<int> dest(n);
   std::vector<int> counts(std::size_t(size_), 0);
@@ -202,7 +199,6 @@ void MpiExchange<D>::max(double* v, int n) {
 
 template <int D>
 void MpiExchange<D>::gather(const ParticleSet<D>& p, std::size_t n, ParticleSet<D>& out) {
-  constexpr int rec = int(sizeof(ParticleRecord<D>));
   std::vector<std::uint32_t> idx(n);
   std::iota(idx.begin(), idx.end(), 0u);
   std::vector<ParticleRecord<D>> mine;
@@ -214,16 +210,15 @@ void MpiExchange<D>::gather(const ParticleSet<D>& p, std::size_t n, ParticleSet<
   if (rank_ == 0) {
     long long total = 0;
     for (int r = 0; r < size_; ++r) {
-      displs[r] = int(total * rec);
+      displs[r] = int(total);
       total += counts[r];
-      counts[r] *= rec;
     }
-    if (total * rec > 2147483647LL)
-      throw std::runtime_error("MpiExchange::gather: more than 2 GiB of particles on rank 0");
+    if (total > 2147483647LL)
+      throw std::runtime_error("MpiExchange::gather: more than 2^31 particles on rank 0");
     all.resize(std::size_t(total));
   }
-  MPI_Gatherv(mine.data(), count * rec, MPI_BYTE, all.data(), counts.data(), displs.data(),
-              MPI_BYTE, 0, comm_);
+  MPI_Gatherv(mine.data(), count, record_type_, all.data(), counts.data(), displs.data(),
+              record_type_, 0, comm_);
   out.resize(0);
   if (rank_ != 0) return;
   // By id: the order of a one-process run's setup, independent of the ranks.

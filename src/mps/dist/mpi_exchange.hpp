@@ -26,9 +26,13 @@ class MpiExchange final : public DomainExchange<D> {
   /// max_imbalance: rebalance when the largest rank holds more than
   /// (1 + max_imbalance) times the mean number of owned particles.
   MpiExchange(MPI_Comm comm, double max_imbalance);
+  ~MpiExchange() override;
+  MpiExchange(const MpiExchange&) = delete;
+  MpiExchange& operator=(const MpiExchange&) = delete;
 
-  /// Collective: decomposes `all` (the same complete set on every rank)
-  /// and puts this rank's share into mine (host), in the order of all.
+  /// Collective: decomposes `all`, the complete set on rank 0 (what the
+  /// other ranks pass is not read), and puts this rank's share into mine
+  /// (host), in the order of all.
   void distribute(const ParticleSet<D>& all, ParticleSet<D>& mine);
 
   int rank() const override { return rank_; }
@@ -64,9 +68,13 @@ class MpiExchange final : public DomainExchange<D> {
                                           const std::vector<int>& send_counts, std::uint64_t& bytes,
                                           std::vector<int>& recv_counts);
   void refresh_bytes(void* data, std::size_t elem, std::size_t size);
+  /// Sends every particle of p outside this rank's region to its owner and
+  /// appends the ones received (in rank order).
+  void send_to_owners(ParticleSet<D>& p);
   void update_offsets();
 
   MPI_Comm comm_;
+  MPI_Datatype record_type_;  ///< one ParticleRecord
   int rank_ = 0, size_ = 1;
   double max_imbalance_;
   OrbDecomposition<D> orb_;
