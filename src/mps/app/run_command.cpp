@@ -210,6 +210,7 @@ int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend) {
   } else {
     particles.copy_from(start.particles);
   }
+  start.particles = ParticleSet<D>(exec::Backend::host);  // not needed again: free it
   ParticleSet<D> last_good(backend);
   std::size_t last_good_owned = 0;
   exec::Buffer<Vec<D>> last_good_search(backend);
