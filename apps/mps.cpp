@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : mps::app::kExitBadInput;
   }
   if (*info_cmd) {
-    std::cout << mps::app::info_text();
+    if (mps::app::process_rank() == 0) std::cout << mps::app::info_text();
     return 0;
   }
   if (*render_cmd) {

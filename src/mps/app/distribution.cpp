@@ -6,6 +6,7 @@
 
 #ifdef MPS_HAVE_MPI
 #include <mpi.h>
+#include <petscversion.h>
 
 #include "mps/dist/mpi_exchange.hpp"
 #include "mps/dist/petsc_solver.hpp"
@@ -40,6 +41,16 @@ int process_count() {
 bool mpi_available() {
   return true;
 }
+std::string distribution_description() {
+  char version[MPI_MAX_LIBRARY_VERSION_STRING];
+  int len = 0;
+  MPI_Get_library_version(version, &len);
+  std::string mpi(version, static_cast<std::size_t>(len));
+  mpi = mpi.substr(0, mpi.find_first_of(",\n"));  // "Open MPI v4.1.4"
+  return mpi + ", PETSc " + std::to_string(PETSC_VERSION_MAJOR) + "." +
+         std::to_string(PETSC_VERSION_MINOR) + "." + std::to_string(PETSC_VERSION_SUBMINOR) +
+         "; this run: " + std::to_string(process_count()) + " rank(s)";
+}
 int abort_all_if_distributed(int code) {
   if (process_count() > 1) MPI_Abort(MPI_COMM_WORLD, code);
   return code;
@@ -61,6 +72,9 @@ int process_count() {
 }
 bool mpi_available() {
   return false;
+}
+std::string distribution_description() {
+  return "not compiled in (configure with -DMPS_ENABLE_MPI=ON, docs/distributed.md)";
 }
 int abort_all_if_distributed(int code) {
   return code;

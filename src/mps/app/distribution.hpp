@@ -21,6 +21,9 @@ class ProcessSession {
   ProcessSession& operator=(const ProcessSession&) = delete;
 };
 
+/// "PETSc 3.18.5, 4 MPI ranks", or why there is no MPI (for mps info).
+std::string distribution_description();
+
 int process_rank();
 int process_count();
 bool mpi_available();

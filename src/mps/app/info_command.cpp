@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "mps/app/distribution.hpp"
 #include "mps/exec/config.hpp"
 #include "mps/exec/space.hpp"
 
@@ -14,7 +15,8 @@ std::string info_text() {
     << "backends:   host" << (exec::cuda_compiled() ? ", cuda" : "") << "\n"
     << "host:       " << exec::host_description() << "\n"
     << "threads:    " << exec::host_threads() << " OpenMP thread(s)\n"
-    << "gpu:        " << exec::cuda_device_description() << "\n";
+    << "gpu:        " << exec::cuda_device_description() << "\n"
+    << "mpi:        " << distribution_description() << "\n";
   return o.str();
 }
 
