@@ -49,11 +49,31 @@ struct Query {
     const Index a = cell_off[grid.linear(c)];
     c[0] = x1;
     const Index b = cell_off[static_cast<std::size_t>(grid.linear(c)) + 1];
+    if (reordered) {
+      // Slot k is particle k: no indirection, and i splits the range, so
+      // the loop has no test of its own besides the distance.
+      const Index self = static_cast<Index>(i);
+      if (self >= a && self < b) {
+        scan(pi, a, self, f);
+        scan(pi, self + 1, b, f);
+      } else {
+        scan(pi, a, b, f);
+      }
+      return;
+    }
     for (Index k = a; k < b; ++k) {
-      const Index j = reordered ? k : order[static_cast<std::size_t>(k)];
+      const Index j = order[static_cast<std::size_t>(k)];
       if (static_cast<std::size_t>(j) == i) continue;
       const Vec<D> rij = pos[static_cast<std::size_t>(j)] - pi;
       if (norm2(rij) < r2) f(j);
+    }
+  }
+
+  template <class F>
+  MPS_HD void scan(const Vec<D>& pi, Index a, Index b, F& f) const {
+    for (Index k = a; k < b; ++k) {
+      const Vec<D> rij = pos[static_cast<std::size_t>(k)] - pi;
+      if (norm2(rij) < r2) f(k);
     }
   }
 
