@@ -14,6 +14,7 @@ void explicit_acceleration(exec::Backend b, ParticleView<D> p, NeighborList nl,
   const Real nu_lap = s.kinematic_viscosity * c.laplacian_coefficient;
   const Real re_lap = c.re_laplacian;
   const Real re_st = c.re_surface_tension;
+  const Real re_lap2 = re_lap * re_lap, re_st2 = re_st * re_st;
   const Real l0 = c.l0;
   const Real cff = c.st_coefficient / c.particle_mass;
   const Real cfw = c.st_wall_coefficient / c.particle_mass;
@@ -31,10 +32,16 @@ void explicit_acceleration(exec::Backend b, ParticleView<D> p, NeighborList nl,
         for (Offset k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
           const Index j = nl.index[k];
           const Vec<D> rij = p.pos[j] - xi;
-          const Real r = norm(rij);
-          const Real w = kernels::weight(r, re_lap);
-          if (w > Real(0)) visc += (p.vel[j] - ui) * w;
-          if (tension && r < re_st) {
+          const Real r2 = norm2(rij);
+          const bool viscous = kernels::within(r2, re_lap2);
+          const bool pair_force = tension && r2 < re_st2;
+          if (!viscous && !pair_force) continue;  // no square root for pairs out of range
+          const Real r = std::sqrt(r2);
+          if (viscous) {
+            const Real w = re_lap / r - Real(1);
+            if (w > Real(0)) visc += (p.vel[j] - ui) * w;
+          }
+          if (pair_force) {
             const std::uint8_t kj = p.kind[j];
             const Real cij = kj == kind_code(Kind::fluid)  ? cff
                              : kj == kind_code(Kind::wall) ? cfw

@@ -22,7 +22,7 @@ std::size_t detect_free_surface(exec::Backend b, ParticleView<D> p, NeighborList
           Vec<D> offset_sum = Vec<D>::zero();
           for (Offset k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
             const Vec<D> rij = p.pos[nl.index[k]] - xi;
-            offset_sum += rij * kernels::weight(norm(rij), re);
+            offset_sum += rij * kernels::weight_of_r2(norm2(rij), re);
           }
           surface = kernels::is_surface_by_distribution(offset_sum, n0, l0, threshold);
         }

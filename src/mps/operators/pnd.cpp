@@ -12,7 +12,7 @@ void compute_pnd(exec::Backend b, ParticleView<D> p, NeighborList nl, Real re,
         const Vec<D> xi = p.pos[i];
         Real n = 0;
         for (Offset k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k)
-          n += kernels::weight(norm(p.pos[nl.index[k]] - xi), re);
+          n += kernels::weight_of_r2(norm2(p.pos[nl.index[k]] - xi), re);
         out[i] = n;
       });
 }

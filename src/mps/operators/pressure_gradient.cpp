@@ -49,7 +49,7 @@ std::size_t gradient_loop(exec::Backend b, ParticleView<D> p, NeighborList nl,
           if (p.is_dummy(static_cast<std::size_t>(j))) continue;
           const Vec<D> rij = p.pos[j] - xi;
           const Real r2 = norm2(rij);
-          const Real w = kernels::weight(std::sqrt(r2), re);
+          const Real w = kernels::weight_of_r2(r2, re);
           if (w <= Real(0)) continue;
           sum += kernels::gradient_pair_term(rij, r2, w, p.pressure[j] - phat);
           if (Corrected) kernels::iribe_nakaza_add_moment(moment, rij, r2, w);

@@ -1,5 +1,7 @@
 #include "mps/ppe/pressure_system.hpp"
 
+#include <cmath>
+
 #include "mps/exec/algorithms.hpp"
 #include "mps/exec/parallel.hpp"
 #include "mps/kernels/source_term.hpp"
@@ -22,6 +24,7 @@ void PressureSystem<D>::assemble(ParticleView<D> p, NeighborList nl, const Solve
   const exec::Backend b = backend_;
   const std::size_t n = p.n;
   const Real re = c.re_laplacian;
+  const Real re2 = re * re;
   counts_.resize(n);
   exec::View<Index> count = counts_.view();
   exec::parallel_for(
@@ -32,7 +35,7 @@ void PressureSystem<D>::assemble(ParticleView<D> p, NeighborList nl, const Solve
           for (Offset q = nl.offsets[i]; q < nl.offsets[i + 1]; ++q) {
             const Index j = nl.index[q];
             if (detail::is_unknown(p, static_cast<std::size_t>(j)) &&
-                kernels::weight(norm(p.pos[j] - xi), re) > Real(0))
+                kernels::within(norm2(p.pos[j] - xi), re2))
               ++k;
           }
         }
@@ -75,8 +78,10 @@ void PressureSystem<D>::assemble(ParticleView<D> p, NeighborList nl, const Solve
         for (Offset q = nl.offsets[i]; q < nl.offsets[i + 1]; ++q) {
           const Index j = nl.index[q];
           if (p.is_dummy(static_cast<std::size_t>(j))) continue;
-          const Real w = kernels::weight(norm(p.pos[j] - xi), re);
-          if (w <= Real(0)) continue;
+          // The same test as ppe_count: a row holds exactly the columns counted.
+          const Real r2 = norm2(p.pos[j] - xi);
+          if (!kernels::within(r2, re2)) continue;
+          const Real w = re / std::sqrt(r2) - Real(1);
           const Real a = coef * w;
           diag += a;
           if (p.surface[j] == 0) {
