@@ -31,6 +31,25 @@ TEST(Weight, DefinitionAndSupport) {
   EXPECT_EQ(weight(0.0, 2.1), 0.0);  // no self contribution
 }
 
+// The loops take w from r^2 (no square root outside re): the same value as
+// weight(|r|) for every pair of the lattices the solver sees, support included.
+TEST(Weight, FromSquaredDistanceEqualsWeightOfDistance) {
+  EXPECT_EQ(kernels::weight_of_r2(0.0, 2.1), 0.0);
+  EXPECT_EQ(kernels::weight_of_r2(2.1 * 2.1, 2.1), 0.0);
+  EXPECT_FALSE(kernels::within(0.0, 4.41));
+  for (double re : {2.1, 3.1, 3.2, 4.0})
+    for (int a = 0; a <= 5; ++a)
+      for (int b = 0; b <= 5; ++b)
+        for (int c = 0; c <= 5; ++c) {
+          // lattice offsets of spacing 0.01 as the solver computes them
+          const Vec<3> d{(a + 0.5) * 0.01 - 0.5 * 0.01, (b + 0.5) * 0.01 - 0.5 * 0.01,
+                         (c + 0.5) * 0.01 - 0.5 * 0.01};
+          const double r2 = norm2(d);
+          EXPECT_EQ(kernels::weight_of_r2(r2, re * 0.01), weight(std::sqrt(r2), re * 0.01))
+              << a << " " << b << " " << c << " re " << re;
+        }
+}
+
 // The table of shared/reference (lattice sums, as in MPS-Basic refvalues.cpp).
 TEST(Lattice, MatchesReferenceTable) {
   std::ifstream in(std::string(MPS_SOURCE_DIR) + "/data/reference/lattice_constants.csv");
