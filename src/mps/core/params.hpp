@@ -75,7 +75,7 @@ struct SolverParams {
 
   // pressure solve
   PpeSolver ppe_solver = PpeSolver::automatic;
-  Preconditioner preconditioner = Preconditioner::jacobi;
+  Preconditioner preconditioner = Preconditioner::multigrid;
   Real ppe_tolerance = 1.0e-8;  ///< relative residual ||r|| / ||b||
   int ppe_max_iterations = 2000;
   int ppe_max_failures = 5;    ///< consecutive unconverged solves before the run stops
