@@ -16,17 +16,14 @@ namespace mps::app {
 
 #ifdef MPS_HAVE_MPI
 
-namespace {
-std::unique_ptr<dist::PetscSession> g_session;
-}
+struct ProcessSession::Impl {
+  dist::PetscSession petsc;
+};
 
-ProcessSession::ProcessSession() {
-  g_session = std::make_unique<dist::PetscSession>();
+ProcessSession::ProcessSession() : impl_(std::make_unique<Impl>()) {
   if (process_rank() != 0) spdlog::set_level(spdlog::level::off);
 }
-ProcessSession::~ProcessSession() {
-  g_session.reset();
-}
+ProcessSession::~ProcessSession() = default;
 
 int process_rank() {
   int r = 0;
@@ -62,6 +59,7 @@ int agree_on(int code) {
 
 #else
 
+struct ProcessSession::Impl {};
 ProcessSession::ProcessSession() = default;
 ProcessSession::~ProcessSession() = default;
 int process_rank() {

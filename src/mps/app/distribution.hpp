@@ -19,6 +19,10 @@ class ProcessSession {
   ~ProcessSession();
   ProcessSession(const ProcessSession&) = delete;
   ProcessSession& operator=(const ProcessSession&) = delete;
+
+ private:
+  struct Impl;  ///< the PETSc session, in MPS_ENABLE_MPI builds
+  std::unique_ptr<Impl> impl_;
 };
 
 /// "PETSc 3.18.5, 4 MPI ranks", or why there is no MPI (for mps info).

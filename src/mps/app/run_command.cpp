@@ -355,29 +355,27 @@ int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend) {
     // Per rank and step: what a projection to more ranks needs (docs/distributed.md).
     const ExchangeSummary e = dist.exchange->summary();
     const double steps = totals.steps > 0 ? double(totals.steps) : 1.0;
-    dist_figures = {{"owned_min", e.owned_min},
-                    {"owned_mean", e.owned_mean},
-                    {"owned_max", e.owned_max},
-                    {"ghosts_mean", e.ghosts_mean},
-                    {"ghosts_max", e.ghosts_max},
-                    {"peers_mean", e.peers_mean},
-                    {"peers_max", e.peers_max},
-                    {"migrate_bytes_per_step_mean", e.migrate_bytes_mean / steps},
-                    {"migrate_bytes_per_step_max", e.migrate_bytes_max / steps},
-                    {"ghost_bytes_per_step_mean", e.ghost_bytes_mean / steps},
-                    {"ghost_bytes_per_step_max", e.ghost_bytes_max / steps},
-                    {"refresh_bytes_per_step_mean", e.refresh_bytes_mean / steps},
-                    {"refresh_bytes_per_step_max", e.refresh_bytes_max / steps},
-                    {"messages_per_step_mean", e.messages_mean / steps},
-                    {"messages_per_step_max", e.messages_max / steps},
-                    {"rebalances", e.rebalances}};
+    auto add = [&](const std::string& key, const ExchangeSummary::Spread& v, double scale,
+                   bool with_min) {
+      if (with_min) dist_figures.emplace_back(key + "_min", v.min / scale);
+      dist_figures.emplace_back(key + "_mean", v.mean / scale);
+      dist_figures.emplace_back(key + "_max", v.max / scale);
+    };
+    add("owned", e.owned, 1, true);
+    add("ghosts", e.ghosts, 1, false);
+    add("peers", e.peers, 1, false);
+    add("migrate_bytes_per_step", e.migrate_bytes, steps, false);
+    add("ghost_bytes_per_step", e.ghost_bytes, steps, false);
+    add("refresh_bytes_per_step", e.refresh_bytes, steps, false);
+    add("messages_per_step", e.messages, steps, false);
+    dist_figures.emplace_back("rebalances", e.rebalances);
     log.info(
         "decomposition: {} ranks, {:.0f}-{:.0f} owned and {:.0f} ghosts (mean) per rank, {:.0f} "
         "kB sent per rank and step (mean; {:.0f} kB ghost layers, {:.0f} kB refreshes), {} "
         "rebalance(s)",
-        e.ranks, e.owned_min, e.owned_max, e.ghosts_mean,
-        (e.migrate_bytes_mean + e.ghost_bytes_mean + e.refresh_bytes_mean) / steps / 1e3,
-        e.ghost_bytes_mean / steps / 1e3, e.refresh_bytes_mean / steps / 1e3, e.rebalances);
+        e.ranks, e.owned.min, e.owned.max, e.ghosts.mean,
+        (e.migrate_bytes.mean + e.ghost_bytes.mean + e.refresh_bytes.mean) / steps / 1e3,
+        e.ghost_bytes.mean / steps / 1e3, e.refresh_bytes.mean / steps / 1e3, e.rebalances);
   }
   if (root)
     write_run_summary(c, kinds, totals, backend, dir + "/summary.json", process_count(),

@@ -1,10 +1,10 @@
 #include "mps/dist/mpi_exchange.hpp"
 
 #include <algorithm>
-
 #include <numeric>
 #include <stdexcept>
 #include <string>
+
 #include "mps/exec/timers.hpp"
 
 namespace mps::dist {
@@ -244,21 +244,9 @@ ExchangeSummary MpiExchange<D>::summary() {
   MPI_Allreduce(mine, min, k, MPI_DOUBLE, MPI_MIN, comm_);
   ExchangeSummary s;
   s.ranks = size_;
-  s.owned_min = min[0];
-  s.owned_mean = sum[0] / size_;
-  s.owned_max = max[0];
-  s.ghosts_mean = sum[1] / size_;
-  s.ghosts_max = max[1];
-  s.peers_mean = sum[2] / size_;
-  s.peers_max = max[2];
-  s.migrate_bytes_mean = sum[3] / size_;
-  s.migrate_bytes_max = max[3];
-  s.ghost_bytes_mean = sum[4] / size_;
-  s.ghost_bytes_max = max[4];
-  s.refresh_bytes_mean = sum[5] / size_;
-  s.refresh_bytes_max = max[5];
-  s.messages_mean = sum[6] / size_;
-  s.messages_max = max[6];
+  ExchangeSummary::Spread* out[k] = {&s.owned,       &s.ghosts,        &s.peers,   &s.migrate_bytes,
+                                     &s.ghost_bytes, &s.refresh_bytes, &s.messages};
+  for (int q = 0; q < k; ++q) *out[q] = {min[q], sum[q] / size_, max[q]};
   s.rebalances = double(volume_.rebalances);  // the same on every rank
   return s;
 }

@@ -77,10 +77,9 @@ ppe::SolveResult PetscSolver::solve(ppe::CsrView a, exec::View<const std::int64_
   const exec::ScopedTimer timer(exec::Backend::host, "ppe_petsc", a.rows);
   long long rows = m;
   MPI_Allreduce(MPI_IN_PLACE, &rows, 1, MPI_LONG_LONG, MPI_SUM, comm_);
-  const long long first = first_row;
   if (rows > static_cast<long long>(PETSC_MAX_INT))
     throw std::runtime_error("PETSc: the PPE has more rows than this PETSc's 32-bit indices hold");
-  const PetscInt lo = static_cast<PetscInt>(first), hi = lo + m;
+  const PetscInt lo = static_cast<PetscInt>(first_row), hi = lo + m;
 
   // Preallocation: columns in this rank's row range, and the others.
   d_nnz_.assign(std::size_t(m), 0);

@@ -18,14 +18,13 @@ namespace mps {
 /// The decomposition's state and traffic over all ranks: counts now, and
 /// what each rank sent since the start (mean and largest over ranks).
 struct ExchangeSummary {
+  struct Spread {
+    double min = 0, mean = 0, max = 0;  ///< over the ranks
+  };
   int ranks = 1;
-  double owned_min = 0, owned_mean = 0, owned_max = 0;
-  double ghosts_mean = 0, ghosts_max = 0;
-  double peers_mean = 0, peers_max = 0;  ///< ranks exchanged with
-  double migrate_bytes_mean = 0, migrate_bytes_max = 0;
-  double ghost_bytes_mean = 0, ghost_bytes_max = 0;
-  double refresh_bytes_mean = 0, refresh_bytes_max = 0;
-  double messages_mean = 0, messages_max = 0;
+  Spread owned, ghosts;
+  Spread peers;  ///< ranks exchanged with
+  Spread migrate_bytes, ghost_bytes, refresh_bytes, messages;
   double rebalances = 0;
 };
 
