@@ -23,6 +23,7 @@
 #include "mps/io/stats_csv.hpp"
 #include "mps/io/vtu_writer.hpp"
 #include "mps/setup/geometry_error.hpp"
+#include "mps/setup/lattice_shear_moduli.hpp"
 #include "mps/setup/particle_builder.hpp"
 #include "mps/setup/speed_limit.hpp"
 #include "mps/time/divergence_error.hpp"
@@ -48,6 +49,28 @@ std::shared_ptr<spdlog::logger> make_logger(const std::string& dir, bool append)
   auto logger = std::make_shared<spdlog::logger>("mps", spdlog::sinks_init_list{console, file});
   logger->flush_on(spdlog::level::info);
   return logger;
+}
+
+/// The shear moduli of the particle lattice under the kondo2007 potential:
+/// negative ones mean that a resting drop deforms by itself, positive ones
+/// that small deformations are elastic (docs/validation.md, "Why the drops
+/// do not rest").
+void log_lattice_shear_moduli(spdlog::logger& log, int dim, const SolverParams& s) {
+  const ShearModuli g = kondo2007_lattice_shear_moduli(dim, s.re_surface_tension);
+  const double unit = s.surface_tension / s.particle_spacing;  // sigma / l0, Pa
+  const std::string moduli =
+      fmt::format("(C11 - C12)/2 = {:.3g} Pa, C44 = {:.3g} Pa on the perfect lattice",
+                  g.axes * unit, g.diagonal * unit);
+  if (g.axes < 0 || g.diagonal < 0)
+    log.warn(
+        "kondo2007: shear moduli {}: the lattice is unstable to shear at re_st = {} l0, and "
+        "a drop at rest deforms by itself (docs/validation.md)",
+        moduli, s.re_surface_tension);
+  else
+    log.info(
+        "kondo2007: shear moduli {}: small deformations of a drop of radius R are resisted "
+        "elastically, about G R / sigma times more than by capillarity (docs/validation.md)",
+        moduli);
 }
 
 /// Writes the frames, the collection and the statistics of one run.
@@ -232,6 +255,7 @@ int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend,
   if (k.st_coefficient != 0)
     log.info("kondo2007: C = {:.6e}, C_fluid-wall = {:.6e} (sigma = {} N/m)", k.st_coefficient,
              k.st_wall_coefficient, c.solver.surface_tension);
+  if (k.st_coefficient != 0) log_lattice_shear_moduli(log, D, c.solver);
   if (c.solver.speed_limit > 0)
     log.info("speed limit: {:.4g} m/s ({})", c.solver.speed_limit,
              speed_limit_is_automatic
