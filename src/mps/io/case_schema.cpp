@@ -134,7 +134,8 @@ std::vector<P> scheme_params() {
           .gt(1)
           .by_dimension([](int dim) { return Value(dim == 3 ? 2.1 : 3.1); }),
       real<Case>("scheme.re_surface_tension", MPS_FIELD(solver.re_surface_tension), "l0",
-                 "radius of the surface-tension potential")
+                 "radius of the surface-tension potential; the log prints the lattice shear "
+                 "moduli it gives (negative at 3.2 l0: docs/validation.md)")
           .gt(1),
       real<Case>("scheme.surface_threshold", MPS_FIELD(solver.surface_threshold), "",
                  "beta of the free-surface test n* < beta n0")
