@@ -54,6 +54,10 @@ inline std::optional<double> label_bytes_per_call(const std::string& label, cons
   if (label == "neighbor_count") return n * v + s.cells * idx + n * idx;
   if (label == "neighbor_scan") return n * idx + (n + 1) * off;
   if (label == "neighbor_fill") return n * v + n * off + pairs * idx;
+  // the host's one-pass build: positions and cells read, counts and the
+  // per-thread rows written; then the rows copied into place
+  if (label == "neighbor_rows") return n * v + s.cells * idx + n * idx + pairs * idx;
+  if (label == "neighbor_rows_copy") return 2 * pairs * idx;
   // operators
   if (label == "pnd") return list + n * (v + kind + r);
   if (label == "pnd_error") return n * (r + 2 * kind);

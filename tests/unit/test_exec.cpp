@@ -9,6 +9,7 @@
 #include "mps/exec/algorithms.hpp"
 #include "mps/exec/buffer.hpp"
 #include "mps/exec/parallel.hpp"
+#include "mps/exec/rows.hpp"
 #include "mps/exec/timers.hpp"
 
 namespace mps::exec {
@@ -64,6 +65,46 @@ TEST(Exec, ExclusiveScanCounts) {
     EXPECT_EQ(offsets.data()[n], run);
     EXPECT_EQ(total, run);
   }
+}
+
+/// Row i of a made-up ragged structure: (i * 7) % 11 items, values i + k.
+struct RaggedRows {
+  std::size_t scale;
+  template <class Emit>
+  void operator()(std::size_t i, Emit& emit) const {
+    const std::size_t m = (i * 7) % 11 * scale;
+    for (std::size_t k = 0; k < m; ++k) emit(static_cast<Index>(i + k));
+  }
+};
+
+TEST(Exec, BuildRowsMatchesASequentialBuildAndReusesItsScratch) {
+  // One scratch for every build: it starts empty, must grow in the middle of
+  // a pass (scale 3 after 1), and must give exact rows when it shrinks back.
+  RowScratch scratch;
+  Buffer<Index> counts(Backend::host), items(Backend::host);
+  Buffer<Offset> offsets(Backend::host);
+  const RowLabels labels{"t_rows", "t_rows_copy", "t_rows_count", "t_rows_scan", "t_rows_fill"};
+  for (std::size_t n : {0u, 1u, 1000u, 70001u})
+    for (std::size_t scale : {1u, 3u, 1u}) {
+      const RaggedRows f{scale};
+      const Offset total = build_rows(Backend::host, labels, n, f, scratch, counts, offsets, items);
+      std::vector<Index> want;
+      ASSERT_EQ(offsets.size(), n + 1);
+      for (std::size_t i = 0; i < n; ++i) {
+        ASSERT_EQ(offsets.data()[i], static_cast<Offset>(want.size())) << "row " << i;
+        std::size_t before = want.size();
+        struct Push {
+          std::vector<Index>* v;
+          void operator()(Index x) { v->push_back(x); }
+        } push{&want};
+        f(i, push);
+        ASSERT_EQ(counts.data()[i], static_cast<Index>(want.size() - before));
+      }
+      ASSERT_EQ(total, static_cast<Offset>(want.size()));
+      ASSERT_EQ(offsets.data()[n], total);
+      ASSERT_EQ(items.size(), want.size());
+      EXPECT_TRUE(std::equal(want.begin(), want.end(), items.data())) << n << " " << scale;
+    }
 }
 
 TEST(Exec, SortPairsIsStable) {

@@ -8,6 +8,7 @@
 
 #include "mps/exec/algorithms.hpp"
 #include "mps/exec/parallel.hpp"
+#include "mps/exec/rows.hpp"
 
 namespace mps {
 
@@ -105,18 +106,13 @@ struct Query {
   }
 };
 
-struct CountFn {
-  Index n = 0;
-  MPS_HD void operator()(Index) { ++n; }
-};
-
-struct FillFn {
-  Index* out;
-  Index cap;
-  Index m = 0;
-  MPS_HD void operator()(Index j) {
-    if (m < cap) out[m] = j;
-    ++m;
+/// Row i of the neighbour list: the particles that Query visits.
+template <int D>
+struct NeighborRows {
+  Query<D> q;
+  template <class Emit>
+  MPS_HD void operator()(std::size_t i, Emit& emit) const {
+    q.for_each(i, emit);
   }
 };
 
@@ -275,7 +271,7 @@ void NeighborSearch<D>::update(ParticleSet<D>& p, Real radius, bool reorder) {
         });
   }
 
-  // 5. CSR lists: count -> scan -> fill.
+  // 5. CSR lists (one pass on the host, count and fill on CUDA).
   Query<D> q;
   q.grid = grid;
   q.pos = p.pos.cview();
@@ -284,35 +280,10 @@ void NeighborSearch<D>::update(ParticleSet<D>& p, Real radius, bool reorder) {
   q.reordered = reordered ? 1 : 0;
   q.r2 = radius * radius;
 
-  counts_.resize(n);
-  offsets_.resize(n + 1);
-  {
-    exec::View<Index> counts = counts_.view();
-    exec::parallel_for(
-        b, "neighbor_count", n, MPS_LAMBDA(std::size_t i) {
-          CountFn f;
-          q.for_each(i, f);
-          counts[i] = f.n;
-        });
-  }
-  if (n == 0) {
-    offsets_.fill_zero();
-    total_ = 0;
-  } else {
-    total_ = exec::exclusive_scan_counts(b, "neighbor_scan", counts_.cview(), offsets_.view());
-  }
-  index_.resize(static_cast<std::size_t>(total_));
-  {
-    exec::View<Index> index = index_.view();
-    exec::View<const Offset> offsets = offsets_.cview();
-    exec::parallel_for(
-        b, "neighbor_fill", n, MPS_LAMBDA(std::size_t i) {
-          FillFn f;
-          f.out = index.data() + offsets[i];
-          f.cap = static_cast<Index>(offsets[i + 1] - offsets[i]);
-          q.for_each(i, f);
-        });
-  }
+  const exec::RowLabels labels{"neighbor_rows", "neighbor_rows_copy", "neighbor_count",
+                               "neighbor_scan", "neighbor_fill"};
+  total_ =
+      exec::build_rows(b, labels, n, NeighborRows<D>{q}, row_scratch_, counts_, offsets_, index_);
 }
 
 template <int D>

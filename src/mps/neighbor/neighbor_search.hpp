@@ -8,6 +8,7 @@
 #include "mps/core/particle_set.hpp"
 #include "mps/exec/buffer.hpp"
 #include "mps/exec/config.hpp"
+#include "mps/exec/rows.hpp"
 #include "mps/neighbor/cell_grid.hpp"
 
 namespace mps {
@@ -48,6 +49,7 @@ class NeighborSearch {
   exec::Buffer<Index> counts_;
   exec::Buffer<Offset> offsets_;
   exec::Buffer<Index> index_;
+  exec::RowScratch row_scratch_;  ///< the host's one-pass build of the lists
   Offset total_ = 0;
   std::size_t n_ = 0;
   Real radius_ = 0;
