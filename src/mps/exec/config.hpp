@@ -8,9 +8,13 @@
 #if defined(__CUDACC__)
 #define MPS_HD __host__ __device__
 #define MPS_LAMBDA [=] __host__ __device__
+// Before a host-device template that a host-only functor may instantiate
+// (exec::build_rows's host emitter): that instantiation runs only on the host.
+#define MPS_HD_TEMPLATE_ALSO_HOST_ONLY _Pragma("nv_exec_check_disable")
 #else
 #define MPS_HD
 #define MPS_LAMBDA [=]
+#define MPS_HD_TEMPLATE_ALSO_HOST_ONLY
 #endif
 
 namespace mps {

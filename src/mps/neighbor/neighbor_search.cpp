@@ -44,6 +44,7 @@ struct Query {
   int reordered;
   Real r2;
 
+  MPS_HD_TEMPLATE_ALSO_HOST_ONLY
   template <class F>
   MPS_HD void row(std::size_t i, const Vec<D>& pi, int c[D], int x0, int x1, F& f) const {
     c[0] = x0;
@@ -70,6 +71,7 @@ struct Query {
     }
   }
 
+  MPS_HD_TEMPLATE_ALSO_HOST_ONLY
   template <class F>
   MPS_HD void scan(const Vec<D>& pi, Index a, Index b, F& f) const {
     for (Index k = a; k < b; ++k) {
@@ -78,6 +80,7 @@ struct Query {
     }
   }
 
+  MPS_HD_TEMPLATE_ALSO_HOST_ONLY
   template <class F>
   MPS_HD void for_each(std::size_t i, F& f) const {
     const Vec<D> pi = pos[i];
@@ -110,6 +113,7 @@ struct Query {
 template <int D>
 struct NeighborRows {
   Query<D> q;
+  MPS_HD_TEMPLATE_ALSO_HOST_ONLY
   template <class Emit>
   MPS_HD void operator()(std::size_t i, Emit& emit) const {
     q.for_each(i, emit);
