@@ -38,7 +38,7 @@ namespace detail {
 
 /// Appends to one thread's block of rows. The cursor lives in the emitter,
 /// not in the vector, so that the inner loop keeps it in a register; the
-/// vector is only touched to grow, and is cut to the used length at the end.
+/// vector is only touched to grow (RowBlock::used records the length).
 struct HostRowEmitter {
   std::vector<Index>* buffer;
   Index* base;
