@@ -36,6 +36,9 @@ struct DropSetup {
   /// is the factor-1 convention of C (mps-formulas.md section 3.2).
   double c_scale = 1;
   bool verbose = false;
+  /// Radius of the kondo2007 potential in l0 (C follows it); 0: the
+  /// solver's default.
+  Real re_surface_tension = 0;
   /// Applied to the solver parameters last (exploration hook; empty in tests).
   void (*tweak)(SolverParams&) = nullptr;
 };
@@ -57,6 +60,7 @@ inline SolverParams drop_solver_params(const DropSetup& d) {
     s.re_laplacian = 2.1;
     s.surface_threshold = 0.98;
   }
+  if (d.re_surface_tension > 0) s.re_surface_tension = d.re_surface_tension;
   if (d.tweak) d.tweak(s);
   return s;
 }
