@@ -21,9 +21,6 @@ PairEnergy springs(double k1, double k2) {
   auto rest = [](double r) {
     return r < 1.2 ? 1.0 : std::sqrt(2.0);
   };
-  e.energy = [=](double r) {
-    return 0.5 * k(r) * (r - rest(r)) * (r - rest(r));
-  };
   e.first = [=](double r) {
     return k(r) * (r - rest(r));
   };

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "../support/tank.hpp"
 #include "mps/setup/speed_limit.hpp"
 
 namespace mps {
@@ -18,13 +19,7 @@ SolverParams params_2d() {
 }
 
 Geometry tank() {
-  Geometry g;
-  g.fluid_boxes.push_back({{0, 0, 0}, {0.2, 0.3, 0}, {0, 0, 0}});
-  Container c;
-  c.min = {0, 0, 0};
-  c.max = {0.2, 0.4, 0};
-  g.containers.push_back(c);
-  return g;
+  return test::water_in_tank({0.2, 0.3, 0}, {0.2, 0.4, 0});
 }
 
 TEST(SpeedLimit, FreeFallOverTheLargestExtentOfTheGeometry) {

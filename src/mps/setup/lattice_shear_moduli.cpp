@@ -75,9 +75,6 @@ ShearModuli kondo2007_lattice_shear_moduli(int dim, double re_over_l0) {
   const double c = kernels::kondo2007_coefficient(dim, 1.0, 1.0, re);
   PairEnergy e;
   e.cutoff = re;
-  e.energy = [=](double r) {
-    return -c * kernels::kondo2007_potential(r, 1.0, re);
-  };
   e.first = [=](double r) {
     return -c * (r - 1.0) * (r - re);
   };

@@ -10,9 +10,10 @@
 
 namespace mps {
 
-/// Pair energy E(r) and its first two derivatives, r in units of l0.
+/// The first two derivatives of a pair energy E(r), r in units of l0: all
+/// that the Born sum needs, pre-stressed lattice included.
 struct PairEnergy {
-  std::function<double(double)> energy, first, second;
+  std::function<double(double)> first, second;
   double cutoff;  ///< E = 0 beyond it
 };
 
