@@ -4,6 +4,7 @@
 // Written as a gather: particle i computes only its own velocity change, with
 // equal masses (a wall partner is treated like a fluid one, as in the book code).
 #include "mps/core/vec.hpp"
+#include "mps/exec/buffer.hpp"
 
 namespace mps::kernels {
 
@@ -16,5 +17,18 @@ MPS_HD inline Vec<D> collision_velocity_change(const Vec<D>& rij, Real r2, const
   // Reduced mass m/2 for equal masses: J/m = (1+e)/2 * relative normal speed.
   return rij * (-(Real(1) + restitution) * Real(0.5) * approach / r2);
 }
+
+/// Pair functor over the pairs closer than the collision distance: the
+/// velocity change of i, against its partners' velocities before collision.
+template <int D>
+struct CollisionSum {
+  exec::View<const Vec<D>> vel;
+  Vec<D> ui;
+  Real restitution;
+  Vec<D> change = Vec<D>::zero();
+  MPS_HD void operator()(Index j, const Vec<D>& rij, Real r2) {
+    change += collision_velocity_change(rij, r2, ui, vel[static_cast<std::size_t>(j)], restitution);
+  }
+};
 
 }  // namespace mps::kernels

@@ -4,7 +4,10 @@
 // neighbourhood: |(1/n0) sum_j w r_ij| > threshold * l0 (Khayyer, Gotoh &
 // Shao 2009, Appl. Ocean Res. 31:111), which removes false surface particles
 // inside the fluid.
+#include <cmath>
+
 #include "mps/core/vec.hpp"
+#include "mps/kernels/weight.hpp"
 
 namespace mps::kernels {
 
@@ -17,5 +20,16 @@ MPS_HD inline bool is_surface_by_distribution(const Vec<D>& weighted_offset_sum,
                                               Real threshold) {
   return norm(weighted_offset_sum) / n0 > threshold * l0;
 }
+
+/// Pair functor: sum_j w(r_ij) r_ij over the pairs within re, the numerator
+/// of the neighbour-distribution test.
+template <int D>
+struct WeightedOffsetSum {
+  Real re;
+  Vec<D> sum = Vec<D>::zero();
+  MPS_HD void operator()(Index, const Vec<D>& rij, Real r2) {
+    sum += rij * weight(std::sqrt(r2), re);
+  }
+};
 
 }  // namespace mps::kernels

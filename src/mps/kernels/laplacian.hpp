@@ -1,7 +1,11 @@
 #pragma once
 // MPS Laplacian model (Koshizuka & Oka 1996):
 //   <lap phi>_i = 2d / (lambda n0) * sum_j (phi_j - phi_i) w_ij
+// The explicit viscosity applies it to the velocity; the PPE holds the same
+// pair weights w_ij as its matrix entries (ppe_coefficients.hpp).
+#include "mps/exec/buffer.hpp"
 #include "mps/exec/config.hpp"
+#include "mps/kernels/weight.hpp"
 
 namespace mps::kernels {
 
@@ -9,5 +13,27 @@ namespace mps::kernels {
 MPS_HD inline Real laplacian_coefficient(int dim, Real n0, Real lambda) {
   return Real(2 * dim) / (lambda * n0);
 }
+
+/// The pair of the Laplacian model on its radius: w_ij at distance r.
+struct LaplacianPair {
+  Real re;
+  MPS_HD Real radius2() const { return re * re; }
+  MPS_HD Real weight_at(Real r) const { return weight(r, re); }
+};
+
+/// The pair sum sum_j (phi_j - phi_i) w_ij before the coefficient, for a
+/// caller that has r = |r_ij| already (the explicit forces share it with the
+/// surface tension).
+template <class T>
+struct LaplacianSum {
+  LaplacianPair pair;
+  exec::View<const T> phi;
+  T phi_i;
+  T sum;
+  MPS_HD void add(Index j, Real r) {
+    const Real w = pair.weight_at(r);
+    if (w > Real(0)) sum += (phi[static_cast<std::size_t>(j)] - phi_i) * w;
+  }
+};
 
 }  // namespace mps::kernels

@@ -25,7 +25,7 @@ inline LatticeConstants lattice_constants(int dim, double re_over_l0) {
       for (int k = -kz; k <= kz; ++k) {
         if (i == 0 && j == 0 && k == 0) continue;
         const double r = std::sqrt(double(i * i + j * j + k * k));
-        const double w = r < re_over_l0 ? re_over_l0 / r - 1.0 : 0.0;
+        const double w = weight(r, re_over_l0);
         if (w > 0) {
           sw += w;
           sr2w += r * r * w;

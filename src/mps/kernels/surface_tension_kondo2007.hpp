@@ -9,26 +9,65 @@
 // makes two surfaces (settled by the Laplace-pressure test).
 #include <cmath>
 
+#include <cstdint>
+
+#include "mps/core/particle_kind.hpp"
 #include "mps/core/vec.hpp"
+#include "mps/exec/buffer.hpp"
 
 namespace mps::kernels {
 
+/// The shape p(r) of the potential and its derivatives, in the units of r,
+/// l0 and re (absolute in the solver, l0 = 1 in the lattice sums): the one
+/// definition of eqs. 7-8 that the force, C and the lattice moduli use.
+template <class T>
+struct Kondo2007Potential {
+  T l0, re;
+  /// p(r); zero from re on.
+  MPS_HD T value(T r) const {
+    if (r >= re) return T(0);
+    return (r - T(1.5) * l0 + T(0.5) * re) * (r - re) * (r - re) / T(3);
+  }
+  /// p'(r) = (r - l0)(r - re) for r < re.
+  MPS_HD T slope(T r) const { return (r - l0) * (r - re); }
+  /// p''(r) = 2r - l0 - re for r < re.
+  MPS_HD T curvature(T r) const { return T(2) * r - l0 - re; }
+};
+
 /// Shape of the potential, p(r), in absolute units.
 MPS_HD inline Real kondo2007_potential(Real r, Real l0, Real re) {
-  if (r >= re) return Real(0);
-  return (r - Real(1.5) * l0 + Real(0.5) * re) * (r - re) * (r - re) / Real(3);
+  return Kondo2007Potential<Real>{l0, re}.value(r);
 }
 
-/// Force on i from j, along r_ij (towards j), divided by C.
+/// Force on i from j, along r_ij (towards j), divided by C: -p'(r) e_ij.
 template <int D>
 MPS_HD inline Vec<D> kondo2007_pair_force(const Vec<D>& rij, Real r, Real l0, Real re) {
   if (r >= re || r <= Real(0)) return Vec<D>::zero();
-  return rij * (-(r - l0) * (r - re) / r);
+  return rij * (-Kondo2007Potential<Real>{l0, re}.slope(r) / r);
 }
+
+/// Pair functor for a caller that has r = |r_ij| already: the kondo2007
+/// acceleration of i, C_ij / m times the pair force, with C_ij the
+/// fluid-fluid or fluid-wall coefficient by the kind of j (none from dummies).
+template <int D>
+struct Kondo2007ForceSum {
+  Real l0, re;
+  Real c_fluid, c_wall;  ///< C / m and C_fw / m
+  exec::View<const std::uint8_t> kind;
+  Vec<D> sum = Vec<D>::zero();
+  MPS_HD void add(Index j, const Vec<D>& rij, Real r) {
+    const std::uint8_t kj = kind[static_cast<std::size_t>(j)];
+    const Real cij = kj == kind_code(Kind::fluid)  ? c_fluid
+                     : kj == kind_code(Kind::wall) ? c_wall
+                                                   : Real(0);
+    sum += kondo2007_pair_force(rij, r, l0, re) * cij;
+  }
+};
 
 /// Lattice sum S / l0^3: one column of particles on one side of a plane
 /// against every particle on the other side (TaroOmura/mps's loop).
 inline double kondo2007_lattice_sum(int dim, double re_over_l0) {
+  const Kondo2007Potential<double> potential{1.0, re_over_l0};
   const int m = static_cast<int>(std::ceil(re_over_l0)) + 1;
   double s = 0;
   const int kz = dim == 3 ? m : 0;
@@ -38,8 +77,7 @@ inline double kondo2007_lattice_sum(int dim, double re_over_l0) {
         for (int z = -kz; z <= kz; ++z) {
           const double dx = xi - xj;
           const double r = std::sqrt(dx * dx + double(y * y) + double(z * z));
-          if (r < re_over_l0)
-            s += (r - 1.5 + 0.5 * re_over_l0) * (r - re_over_l0) * (r - re_over_l0) / 3.0;
+          if (r < re_over_l0) s += potential.value(r);
         }
   return s;
 }

@@ -6,8 +6,11 @@
 
 namespace mps::kernels {
 
-MPS_HD inline Real weight(Real r, Real re) {
-  return (r > Real(0) && r < re) ? re / r - Real(1) : Real(0);
+/// Templated on the number type so that the lattice sums (always in double)
+/// and the kernels (in Real) share this one definition.
+template <class T>
+MPS_HD inline T weight(T r, T re) {
+  return (r > T(0) && r < re) ? re / r - T(1) : T(0);
 }
 
 /// Whether a pair at squared distance r2 is inside the radius (re2 = re^2).
@@ -20,7 +23,7 @@ MPS_HD inline bool within(Real r2, Real re2) {
 /// w from the squared distance: the square root and the division only for
 /// pairs within re.
 MPS_HD inline Real weight_of_r2(Real r2, Real re) {
-  return within(r2, re * re) ? re / std::sqrt(r2) - Real(1) : Real(0);
+  return within(r2, re * re) ? weight(std::sqrt(r2), re) : Real(0);
 }
 
 }  // namespace mps::kernels

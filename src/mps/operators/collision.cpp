@@ -1,5 +1,6 @@
 #include "mps/kernels/collision.hpp"
 #include "mps/exec/parallel.hpp"
+#include "mps/neighbor/neighbor_loop.hpp"
 #include "mps/operators/operators.hpp"
 
 namespace mps::ops {
@@ -12,19 +13,9 @@ std::size_t collide(exec::Backend b, ParticleView<D> p, NeighborList nl, const S
   // Two passes so that every particle sees its partners' pre-collision velocity.
   exec::parallel_for(
       b, "collision", p.n, MPS_LAMBDA(std::size_t i) {
-        Vec<D> change = Vec<D>::zero();
-        if (p.is_fluid(i)) {
-          const Vec<D> xi = p.pos[i];
-          const Vec<D> ui = p.vel[i];
-          for (Offset k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
-            const Index j = nl.index[k];
-            const Vec<D> rij = p.pos[j] - xi;
-            const Real r2 = norm2(rij);
-            if (r2 < dist2 && r2 > Real(0))
-              change += kernels::collision_velocity_change(rij, r2, ui, p.vel[j], e);
-          }
-        }
-        du[i] = change;
+        kernels::CollisionSum<D> sum{p.vel, p.vel[i], e};
+        if (p.is_fluid(i)) for_each_neighbor(p, nl, i, dist2, AnyNeighbor{}, sum);
+        du[i] = sum.change;
       });
   return exec::reduce_sum<std::size_t>(
       b, "collision_apply", p.n, MPS_LAMBDA(std::size_t i) {

@@ -1,6 +1,6 @@
 #include "mps/kernels/free_surface.hpp"
 #include "mps/exec/parallel.hpp"
-#include "mps/kernels/weight.hpp"
+#include "mps/neighbor/neighbor_loop.hpp"
 #include "mps/operators/operators.hpp"
 
 namespace mps::ops {
@@ -12,19 +12,16 @@ std::size_t detect_free_surface(exec::Backend b, ParticleView<D> p, NeighborList
   const Real beta = s.surface_threshold;
   const bool distribution = s.surface_detection == SurfaceDetection::pnd_distribution;
   const Real re = c.re_pnd;
+  const Real re2 = re * re;
   const Real l0 = c.l0;
   const Real threshold = s.distribution_threshold;
   return exec::reduce_sum<std::size_t>(
       b, "free_surface", p.n, MPS_LAMBDA(std::size_t i) {
         bool surface = !p.is_dummy(i) && kernels::is_surface_by_pnd(p.pnd[i], n0, beta);
         if (surface && distribution) {
-          const Vec<D> xi = p.pos[i];
-          Vec<D> offset_sum = Vec<D>::zero();
-          for (Offset k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
-            const Vec<D> rij = p.pos[nl.index[k]] - xi;
-            offset_sum += rij * kernels::weight_of_r2(norm2(rij), re);
-          }
-          surface = kernels::is_surface_by_distribution(offset_sum, n0, l0, threshold);
+          kernels::WeightedOffsetSum<D> offsets{re};
+          for_each_neighbor(p, nl, i, re2, AnyNeighbor{}, offsets);
+          surface = kernels::is_surface_by_distribution(offsets.sum, n0, l0, threshold);
         }
         p.surface[i] = surface ? 1 : 0;
         return std::size_t(surface ? 1 : 0);

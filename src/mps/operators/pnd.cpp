@@ -1,5 +1,6 @@
+#include "mps/kernels/pnd.hpp"
 #include "mps/exec/parallel.hpp"
-#include "mps/kernels/weight.hpp"
+#include "mps/neighbor/neighbor_loop.hpp"
 #include "mps/operators/operators.hpp"
 
 namespace mps::ops {
@@ -7,13 +8,12 @@ namespace mps::ops {
 template <int D>
 void compute_pnd(exec::Backend b, ParticleView<D> p, NeighborList nl, Real re,
                  exec::View<Real> out) {
+  const Real re2 = re * re;
   exec::parallel_for(
       b, "pnd", p.n, MPS_LAMBDA(std::size_t i) {
-        const Vec<D> xi = p.pos[i];
-        Real n = 0;
-        for (Offset k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k)
-          n += kernels::weight_of_r2(norm2(p.pos[nl.index[k]] - xi), re);
-        out[i] = n;
+        kernels::PndSum sum{re};
+        for_each_neighbor(p, nl, i, re2, AnyNeighbor{}, sum);
+        out[i] = sum.n;
       });
 }
 

@@ -1,29 +1,15 @@
 #include "mps/exec/parallel.hpp"
-#include "mps/kernels/gradient_iribe_nakaza2011.hpp"
-#include "mps/kernels/gradient_standard.hpp"
-#include "mps/kernels/weight.hpp"
+#include "mps/kernels/gradient_pairs.hpp"
+#include "mps/neighbor/neighbor_loop.hpp"
 #include "mps/operators/operators.hpp"
 
 namespace mps::ops {
 
 namespace detail {
 
-/// min(p_i, p_j over non-dummy j within re_gradient): the shift that keeps
-/// every pairwise pressure force repulsive (Koshizuka et al. 1998).
-template <int D>
-MPS_HD inline Real minimum_pressure(const ParticleView<D>& p, const NeighborList& nl, std::size_t i,
-                                    Real re2) {
-  Real m = p.pressure[i];
-  const Vec<D> xi = p.pos[i];
-  for (Offset k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
-    const Index j = nl.index[k];
-    if (p.is_dummy(static_cast<std::size_t>(j))) continue;
-    if (norm2(p.pos[j] - xi) < re2 && p.pressure[j] < m) m = p.pressure[j];
-  }
-  return m;
-}
-
-/// One template per model, chosen outside the loop.
+/// One template per model, chosen outside the loop. The minimum pressure is
+/// a first visit of i's neighbours (from cache, the second one follows at
+/// once) rather than a kernel of its own.
 template <int D, bool Corrected>
 std::size_t gradient_loop(exec::Backend b, ParticleView<D> p, NeighborList nl,
                           const SchemeConstants& c, Real det_min, exec::View<Vec<D>> grad,
@@ -39,26 +25,12 @@ std::size_t gradient_loop(exec::Backend b, ParticleView<D> p, NeighborList nl,
           grad[i] = Vec<D>::zero();
           return std::size_t(0);
         }
-        const Vec<D> xi = p.pos[i];
-        const Real phat = minimum_pressure(p, nl, i, re2);
-        Vec<D> sum = Vec<D>::zero();
-        kernels::Mat<D> moment = kernels::Mat<D>::zero();
-        for (Offset k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
-          const Index j = nl.index[k];
-          if (p.is_dummy(static_cast<std::size_t>(j))) continue;
-          const Vec<D> rij = p.pos[j] - xi;
-          const Real r2 = norm2(rij);
-          const Real w = kernels::weight_of_r2(r2, re);
-          if (w <= Real(0)) continue;
-          sum += kernels::gradient_pair_term(rij, r2, w, p.pressure[j] - phat);
-          if (Corrected) kernels::iribe_nakaza_add_moment(moment, rij, r2, w);
-        }
-        if (!Corrected) {
-          grad[i] = kernels::gradient_standard(sum, n0);
-          return std::size_t(0);
-        }
+        kernels::MinimumPressure shift{p.pressure, p.pressure[i]};
+        for_each_neighbor(p, nl, i, re2, NonDummyNeighbor{}, shift);
+        kernels::GradientPairSum<D, Corrected> sum{re, p.pressure, shift.min};
+        for_each_neighbor(p, nl, i, re2, NonDummyNeighbor{}, sum);
         bool fell_back = false;
-        grad[i] = kernels::gradient_iribe_nakaza2011(moment, sum, n0, det_min, fell_back);
+        grad[i] = sum.gradient(n0, det_min, fell_back);
         fallback[i] = fell_back ? 1 : 0;
         return std::size_t(fell_back ? 1 : 0);
       });

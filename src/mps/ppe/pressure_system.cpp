@@ -4,42 +4,27 @@
 
 #include "mps/exec/algorithms.hpp"
 #include "mps/exec/parallel.hpp"
+#include "mps/kernels/ppe_coefficients.hpp"
 #include "mps/kernels/source_term.hpp"
-#include "mps/kernels/weight.hpp"
+#include "mps/neighbor/neighbor_loop.hpp"
 
 namespace mps::ppe {
-
-namespace detail {
-
-template <int D>
-MPS_HD inline bool is_unknown(const ParticleView<D>& p, std::size_t i) {
-  return !p.is_dummy(i) && p.surface[i] == 0;
-}
-
-}  // namespace detail
 
 template <int D>
 void PressureSystem<D>::assemble(ParticleView<D> p, NeighborList nl, const SolverParams& s,
                                  const SchemeConstants& c, Real dt) {
   const exec::Backend b = backend_;
   const std::size_t n = p.n;
-  const Real re = c.re_laplacian;
-  const Real re2 = re * re;
+  const kernels::LaplacianPair pair{c.re_laplacian};
+  const Real re2 = pair.radius2();
   counts_.resize(n);
   exec::View<Index> count = counts_.view();
   exec::parallel_for(
       b, "ppe_count", n, MPS_LAMBDA(std::size_t i) {
-        Index k = 1;
-        if (detail::is_unknown(p, i)) {
-          const Vec<D> xi = p.pos[i];
-          for (Offset q = nl.offsets[i]; q < nl.offsets[i + 1]; ++q) {
-            const Index j = nl.index[q];
-            if (detail::is_unknown(p, static_cast<std::size_t>(j)) &&
-                kernels::within(norm2(p.pos[j] - xi), re2))
-              ++k;
-          }
-        }
-        count[i] = k;
+        kernels::PpeRowCount row;
+        if (kernels::is_ppe_unknown(p, i))
+          for_each_neighbor(p, nl, i, re2, kernels::PpeUnknownNeighbor{}, row);
+        count[i] = row.entries;
       });
   matrix_.rows = n;
   matrix_.row_ptr.resize(n + 1);
@@ -66,32 +51,18 @@ void PressureSystem<D>::assemble(ParticleView<D> p, NeighborList nl, const Solve
       b, "ppe_fill", n, MPS_LAMBDA(std::size_t i) {
         const Offset start = row[i];
         col[start] = static_cast<Index>(i);
-        if (!detail::is_unknown(p, i)) {
+        if (!kernels::is_ppe_unknown(p, i)) {
           val[start] = 1;
           rhs[i] = 0;
           inv_diag[i] = 1;
           return;
         }
-        const Vec<D> xi = p.pos[i];
-        Real diag = compress;
-        Offset k = start + 1;
-        for (Offset q = nl.offsets[i]; q < nl.offsets[i + 1]; ++q) {
-          const Index j = nl.index[q];
-          if (p.is_dummy(static_cast<std::size_t>(j))) continue;
-          // The same test as ppe_count: a row holds exactly the columns counted.
-          const Real r2 = norm2(p.pos[j] - xi);
-          if (!kernels::within(r2, re2)) continue;
-          const Real w = re / std::sqrt(r2) - Real(1);
-          const Real a = coef * w;
-          diag += a;
-          if (p.surface[j] == 0) {
-            col[k] = j;
-            val[k] = -a;
-            ++k;
-          }
-        }
-        val[start] = diag;
-        inv_diag[i] = Real(1) / diag;
+        // The same pairs as ppe_count, dummies aside: a row holds exactly the
+        // columns counted.
+        kernels::PpeRowFill fill{pair, coef, p.surface, col, val, start + 1, compress};
+        for_each_neighbor(p, nl, i, re2, NonDummyNeighbor{}, fill);
+        val[start] = fill.diagonal;
+        inv_diag[i] = Real(1) / fill.diagonal;
         rhs[i] = kernels::source_term(src, p.pnd[i], p.pnd_k[i], p.pnd_km1[i], n0, dt);
       });
 }

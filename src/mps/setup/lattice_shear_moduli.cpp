@@ -71,15 +71,15 @@ ShearModuli lattice_shear_moduli(int dim, const PairEnergy& e) {
 ShearModuli kondo2007_lattice_shear_moduli(int dim, double re_over_l0) {
   // The force is -C p'(r) along e_ij towards j, attractive between l0 and
   // re: the pair energy is -C p(r), with C = 2 sigma / S for sigma = l0 = 1.
-  const double re = re_over_l0;
-  const double c = kernels::kondo2007_coefficient(dim, 1.0, 1.0, re);
+  const kernels::Kondo2007Potential<double> potential{1.0, re_over_l0};
+  const double c = kernels::kondo2007_coefficient(dim, 1.0, 1.0, re_over_l0);
   PairEnergy e;
-  e.cutoff = re;
+  e.cutoff = re_over_l0;
   e.first = [=](double r) {
-    return -c * (r - 1.0) * (r - re);
+    return -c * potential.slope(r);
   };
   e.second = [=](double r) {
-    return -c * (2 * r - 1.0 - re);
+    return -c * potential.curvature(r);
   };
   return lattice_shear_moduli(dim, e);
 }

@@ -1,0 +1,35 @@
+#pragma once
+// The pair part of the explicit step: viscosity (the Laplacian of the
+// velocity on re_laplacian) and, where it is on, the kondo2007 surface
+// tension (on re_surface_tension), in one visit of each pair: they share
+// |r_ij|, and its square root is taken only for pairs inside one of the radii.
+#include <cmath>
+
+#include "mps/kernels/laplacian.hpp"
+#include "mps/kernels/surface_tension_kondo2007.hpp"
+
+namespace mps::kernels {
+
+template <int D>
+struct ExplicitPairForces {
+  LaplacianSum<Vec<D>> viscous;  ///< sum_j (u_j - u_i) w_ij
+  Kondo2007ForceSum<D> tension;  ///< sum of the kondo2007 pair accelerations
+  bool with_tension;
+
+  /// The radius the neighbour loop must cover.
+  MPS_HD Real radius2() const {
+    const Real re = with_tension && tension.re > viscous.pair.re ? tension.re : viscous.pair.re;
+    return re * re;
+  }
+
+  MPS_HD void operator()(Index j, const Vec<D>& rij, Real r2) {
+    const bool viscous_pair = within(r2, viscous.pair.radius2());
+    const bool tension_pair = with_tension && r2 < tension.re * tension.re;
+    if (!viscous_pair && !tension_pair) return;
+    const Real r = std::sqrt(r2);
+    if (viscous_pair) viscous.add(j, r);
+    if (tension_pair) tension.add(j, rij, r);
+  }
+};
+
+}  // namespace mps::kernels
