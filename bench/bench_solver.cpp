@@ -31,10 +31,9 @@
 #include "mps/exec/timers.hpp"
 #include "mps/io/case_reader.hpp"
 #include "mps/neighbor/neighbor_search.hpp"
-#include "mps/ppe/aggregation_grid.hpp"
 #include "mps/ppe/multigrid.hpp"
 #include "mps/ppe/pcg.hpp"
-#include "mps/ppe/pressure_system.hpp"
+#include "mps/ppe/pressure_solver.hpp"
 #include "mps/setup/particle_builder.hpp"
 #include "mps/time/solver.hpp"
 #include "traffic_model.hpp"
@@ -287,17 +286,12 @@ void run_case(const Options& o, const Case& c, Result& res) {
   // PND and surface flags the last step left; the same sparsity the solver saw).
   NeighborSearch<D> search(b);
   search.update(particles, solver.constants().re_max, false);
-  ppe::PressureSystem<D> system(b);
-  system.assemble(particles.view(), search.list(), c.solver, solver.constants(), solver.next_dt());
+  ppe::PressureSolver<D> pressure(b, c.solver);
+  pressure.assemble(particles.view(), search.list(), solver.constants(), solver.next_dt());
+  const ppe::PressureSystem<D>& system = pressure.system();
   const ppe::CsrView a = system.matrix().view();
-  if (c.solver.preconditioner == Preconditioner::multigrid) {
-    exec::Buffer<ppe::CellCoord> cells(b);
-    int dims[3];
-    ppe::aggregation_cells<D>(b, search.grid(), solver.constants().re_max,
-                              solver.constants().re_laplacian, particles.pos.cview(), cells, dims);
-    ppe::MultigridPreconditioner mg(b);
-    if (mg.setup(a, cells.cview(), dims)) res.mg_levels = mg.levels();
-  }
+  if (pressure.setup_multigrid(particles.pos.cview(), search.grid(), solver.constants()))
+    res.mg_levels = pressure.multigrid().levels();
   res.rows = a.rows;
   res.nonzeros = static_cast<long long>(system.matrix().nonzeros());
   res.traffic_sizes.dimension = D;
@@ -343,6 +337,7 @@ void run_case(const Options& o, const Case& c, Result& res) {
   // iteration, timed per solve of kCgIterations iterations (tolerance 0).
   constexpr int kCgIterations = 10;
   ppe::PcgSolver cg(b);
+  ppe::JacobiPreconditioner jacobi{system.inv_diag()};
   exec::Buffer<Real> xs(b, a.rows);
   double cg_sum = 0, cg_best = 0;
   int cg_solves = 0;
@@ -351,7 +346,7 @@ void run_case(const Options& o, const Case& c, Result& res) {
     exec::synchronize(b);
     exec::Timers::global().reset();
     const ppe::SolveResult sr =
-        cg.solve(a, system.rhs(), xs.view(), system.inv_diag(), Real(0), kCgIterations);
+        cg.solve(a, system.rhs(), xs.view(), jacobi, Real(0), kCgIterations);
     exec::synchronize(b);
     if (sr.iterations <= 0) break;
     double pass_seconds = 0;

@@ -209,8 +209,8 @@ TEST(Petsc, SolvesTheSameSystemAsOurPcgOnAnyNumberOfRanks) {
   exec::Buffer<Real> ref(exec::Backend::host, n);
   ref.fill_zero();
   ppe::PcgSolver pcg(exec::Backend::host);
-  ASSERT_TRUE(
-      pcg.solve(m.view(), t.sys.rhs(), ref.view(), t.sys.inv_diag(), 1e-12, 5000).converged);
+  ppe::JacobiPreconditioner jacobi{t.sys.inv_diag()};
+  ASSERT_TRUE(pcg.solve(m.view(), t.sys.rhs(), ref.view(), jacobi, 1e-12, 5000).converged);
   double scale = 0;
   for (std::size_t i = 0; i < n; ++i) scale = std::fmax(scale, std::fabs(ref.data()[i]));
 

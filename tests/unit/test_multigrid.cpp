@@ -202,7 +202,8 @@ void expect_same_solution(Tank<D>& t) {
   x_mg.fill_zero();
   x_jacobi.fill_zero();
   const auto r_mg = pcg.solve(t.a(), t.sys.rhs(), x_mg.view(), mg, 1e-12, 5000);
-  const auto r_j = pcg.solve(t.a(), t.sys.rhs(), x_jacobi.view(), t.sys.inv_diag(), 1e-12, 5000);
+  ppe::JacobiPreconditioner jacobi{t.sys.inv_diag()};
+  const auto r_j = pcg.solve(t.a(), t.sys.rhs(), x_jacobi.view(), jacobi, 1e-12, 5000);
   ASSERT_TRUE(r_mg.converged);
   ASSERT_TRUE(r_j.converged);
   double err_ref = 0, err_jacobi = 0, scale = 0;
@@ -256,7 +257,8 @@ TEST(Multigrid, FarFewerIterationsThanJacobiOnMidSize3dTank) {
   x.fill_zero();
   const auto r_mg = pcg.solve(t.a(), t.sys.rhs(), x.view(), mg, 1e-8, 5000);
   x.fill_zero();
-  const auto r_j = pcg.solve(t.a(), t.sys.rhs(), x.view(), t.sys.inv_diag(), 1e-8, 5000);
+  ppe::JacobiPreconditioner jacobi{t.sys.inv_diag()};
+  const auto r_j = pcg.solve(t.a(), t.sys.rhs(), x.view(), jacobi, 1e-8, 5000);
   ASSERT_TRUE(r_mg.converged);
   ASSERT_TRUE(r_j.converged);
   RecordProperty("jacobi_iterations", r_j.iterations);

@@ -76,9 +76,13 @@ TEST(Ppe, PcgMatchesEigenConjugateGradient) {
     exec::Buffer<Real> x(exec::Backend::host, n);
     x.fill_zero();
     ppe::PcgSolver pcg(exec::Backend::host);
-    for (exec::View<const Real> precond : {f.sys.inv_diag(), exec::View<const Real>{}}) {
+    ppe::JacobiPreconditioner jacobi{f.sys.inv_diag()};
+    ppe::NoPreconditioner none;
+    for (const bool with_jacobi : {true, false}) {
       x.fill_zero();
-      const auto r = pcg.solve(f.sys.matrix().view(), f.sys.rhs(), x.view(), precond, 1e-12, 5000);
+      const auto r =
+          with_jacobi ? pcg.solve(f.sys.matrix().view(), f.sys.rhs(), x.view(), jacobi, 1e-12, 5000)
+                      : pcg.solve(f.sys.matrix().view(), f.sys.rhs(), x.view(), none, 1e-12, 5000);
       EXPECT_TRUE(r.converged);
       EXPECT_LE(r.relative_residual, 1e-12);
       double err = 0, scale = 0;
@@ -103,12 +107,11 @@ TEST(Ppe, WarmStartFromTheSolutionNeedsNoIteration) {
   exec::Buffer<Real> x(exec::Backend::host, n);
   x.fill_zero();
   ppe::PcgSolver pcg(exec::Backend::host);
-  const auto first =
-      pcg.solve(f.sys.matrix().view(), f.sys.rhs(), x.view(), f.sys.inv_diag(), 1e-9, 5000);
+  ppe::JacobiPreconditioner jacobi{f.sys.inv_diag()};
+  const auto first = pcg.solve(f.sys.matrix().view(), f.sys.rhs(), x.view(), jacobi, 1e-9, 5000);
   ASSERT_TRUE(first.converged);
   EXPECT_GT(first.iterations, 10);
-  const auto again =
-      pcg.solve(f.sys.matrix().view(), f.sys.rhs(), x.view(), f.sys.inv_diag(), 1e-9, 5000);
+  const auto again = pcg.solve(f.sys.matrix().view(), f.sys.rhs(), x.view(), jacobi, 1e-9, 5000);
   EXPECT_TRUE(again.converged);
   EXPECT_LE(again.iterations, 1);
 }
@@ -118,8 +121,8 @@ TEST(Ppe, ReportsFailureWhenIterationsRunOut) {
   exec::Buffer<Real> x(exec::Backend::host, f.p.size());
   x.fill_zero();
   ppe::PcgSolver pcg(exec::Backend::host);
-  const auto r =
-      pcg.solve(f.sys.matrix().view(), f.sys.rhs(), x.view(), f.sys.inv_diag(), 1e-12, 3);
+  ppe::JacobiPreconditioner jacobi{f.sys.inv_diag()};
+  const auto r = pcg.solve(f.sys.matrix().view(), f.sys.rhs(), x.view(), jacobi, 1e-12, 3);
   EXPECT_FALSE(r.converged);
   EXPECT_EQ(r.iterations, 3);
   EXPECT_GT(r.relative_residual, 1e-12);

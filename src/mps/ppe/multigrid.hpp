@@ -65,6 +65,7 @@ struct MultigridLevelInfo {
 
 class MultigridPreconditioner {
  public:
+  static constexpr bool pointwise = false;  ///< a cycle of its own in PcgSolver
   explicit MultigridPreconditioner(exec::Backend b, MultigridOptions o = {});
   ~MultigridPreconditioner();
 

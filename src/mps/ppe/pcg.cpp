@@ -32,6 +32,15 @@ Real start_solve(exec::Backend b, std::size_t n, exec::View<const Real> rhs, exe
   return bnorm;
 }
 
+/// What of a preconditioner the fused passes capture: itself if pointwise.
+template <class P>
+auto pointwise_part(const P& m) {
+  if constexpr (P::pointwise)
+    return m;
+  else
+    return NoPreconditioner{};
+}
+
 }  // namespace detail
 
 void spmv(exec::Backend b, const CsrView& a, exec::View<const Real> x, exec::View<Real> y) {
@@ -48,8 +57,10 @@ void PcgSolver::resize_work(std::size_t n) {
   q_.resize(n);
 }
 
+template <class Preconditioner>
 SolveResult PcgSolver::solve(const CsrView& a, exec::View<const Real> rhs, exec::View<Real> x,
-                             exec::View<const Real> inv_diag, Real tolerance, int max_iterations) {
+                             Preconditioner& precond, Real tolerance, int max_iterations) {
+  constexpr bool pointwise = Preconditioner::pointwise;
   const std::size_t n = a.rows;
   SolveResult result;
   resize_work(n);
@@ -57,84 +68,44 @@ SolveResult PcgSolver::solve(const CsrView& a, exec::View<const Real> rhs, exec:
   if (result.converged) return result;
   exec::View<Real> r = r_.view(), z = z_.view(), p = p_.view(), q = q_.view();
   const CsrView m = a;
-  const bool precond = inv_diag.size() == n && n > 0;
   const exec::Backend b = backend_;
+  // A pointwise preconditioner travels into the passes by value.
+  const auto mp = detail::pointwise_part(precond);
   using detail::Sum2;
-  Sum2 s = exec::reduce_sum<Sum2>(
-      b, "pcg_init", n, MPS_LAMBDA(std::size_t i) {
-        const Real ri = rhs[i] - detail::row_times(m, i, x.data());
-        const Real zi = precond ? inv_diag[i] * ri : ri;
-        r[i] = ri;
-        z[i] = zi;
-        p[i] = zi;
-        return Sum2{ri * zi, ri * ri};
-      });
-  Real rz = s.a;
-  result.relative_residual = std::sqrt(s.b) / bnorm;
-  if (result.relative_residual <= tolerance) {
-    result.converged = true;
-    return result;
-  }
-  for (int it = 1; it <= max_iterations; ++it) {
-    const Real pq = exec::reduce_sum<Real>(
-        b, "pcg_spmv_dot", n, MPS_LAMBDA(std::size_t i) {
-          const Real qi = detail::row_times(m, i, p.data());
-          q[i] = qi;
-          return p[i] * qi;
-        });
-    if (!(pq > Real(0))) break;  // not SPD or breakdown: report as unconverged
-    const Real alpha = rz / pq;
-    s = exec::reduce_sum<Sum2>(
-        b, "pcg_update", n, MPS_LAMBDA(std::size_t i) {
-          x[i] += alpha * p[i];
-          const Real ri = r[i] - alpha * q[i];
-          const Real zi = precond ? inv_diag[i] * ri : ri;
+  Real rz = 0, rr = 0;
+  if constexpr (pointwise) {
+    const Sum2 s = exec::reduce_sum<Sum2>(
+        b, "pcg_init", n, MPS_LAMBDA(std::size_t i) {
+          const Real ri = rhs[i] - detail::row_times(m, i, x.data());
+          const Real zi = mp.at(i, ri);
           r[i] = ri;
           z[i] = zi;
+          p[i] = zi;
           return Sum2{ri * zi, ri * ri};
         });
-    result.iterations = it;
-    result.relative_residual = std::sqrt(s.b) / bnorm;
-    if (!std::isfinite(result.relative_residual)) break;
-    if (result.relative_residual <= tolerance) {
-      result.converged = true;
-      break;
-    }
-    const Real beta = s.a / rz;
     rz = s.a;
-    exec::parallel_for(
-        b, "pcg_direction", n, MPS_LAMBDA(std::size_t i) { p[i] = z[i] + beta * p[i]; });
+    rr = s.b;
+  } else {
+    rr = exec::reduce_sum<Real>(
+        b, "pcg_init", n, MPS_LAMBDA(std::size_t i) {
+          const Real ri = rhs[i] - detail::row_times(m, i, x.data());
+          r[i] = ri;
+          return ri * ri;
+        });
   }
-  return result;
-}
-
-SolveResult PcgSolver::solve(const CsrView& a, exec::View<const Real> rhs, exec::View<Real> x,
-                             MultigridPreconditioner& mg, Real tolerance, int max_iterations) {
-  const std::size_t n = a.rows;
-  SolveResult result;
-  resize_work(n);
-  const Real bnorm = detail::start_solve(backend_, n, rhs, x, result);
-  if (result.converged) return result;
-  exec::View<Real> r = r_.view(), z = z_.view(), p = p_.view(), q = q_.view();
-  const CsrView m = a;
-  const exec::Backend b = backend_;
-  const Real rr0 = exec::reduce_sum<Real>(
-      b, "pcg_init", n, MPS_LAMBDA(std::size_t i) {
-        const Real ri = rhs[i] - detail::row_times(m, i, x.data());
-        r[i] = ri;
-        return ri * ri;
-      });
-  result.relative_residual = std::sqrt(rr0) / bnorm;
+  result.relative_residual = std::sqrt(rr) / bnorm;
   if (result.relative_residual <= tolerance) {
     result.converged = true;
     return result;
   }
-  mg.apply(r, z);
-  Real rz = exec::reduce_sum<Real>(
-      b, "pcg_rz", n, MPS_LAMBDA(std::size_t i) {
-        p[i] = z[i];
-        return r[i] * z[i];
-      });
+  if constexpr (!pointwise) {
+    precond.apply(r, z);
+    rz = exec::reduce_sum<Real>(
+        b, "pcg_rz", n, MPS_LAMBDA(std::size_t i) {
+          p[i] = z[i];
+          return r[i] * z[i];
+        });
+  }
   for (int it = 1; it <= max_iterations; ++it) {
     const Real pq = exec::reduce_sum<Real>(
         b, "pcg_spmv_dot", n, MPS_LAMBDA(std::size_t i) {
@@ -144,13 +115,28 @@ SolveResult PcgSolver::solve(const CsrView& a, exec::View<const Real> rhs, exec:
         });
     if (!(pq > Real(0)) || !(rz > Real(0))) break;  // not SPD or breakdown: unconverged
     const Real alpha = rz / pq;
-    const Real rr = exec::reduce_sum<Real>(
-        b, "pcg_update", n, MPS_LAMBDA(std::size_t i) {
-          x[i] += alpha * p[i];
-          const Real ri = r[i] - alpha * q[i];
-          r[i] = ri;
-          return ri * ri;
-        });
+    Real rz_next = 0;
+    if constexpr (pointwise) {
+      const Sum2 s = exec::reduce_sum<Sum2>(
+          b, "pcg_update", n, MPS_LAMBDA(std::size_t i) {
+            x[i] += alpha * p[i];
+            const Real ri = r[i] - alpha * q[i];
+            const Real zi = mp.at(i, ri);
+            r[i] = ri;
+            z[i] = zi;
+            return Sum2{ri * zi, ri * ri};
+          });
+      rz_next = s.a;
+      rr = s.b;
+    } else {
+      rr = exec::reduce_sum<Real>(
+          b, "pcg_update", n, MPS_LAMBDA(std::size_t i) {
+            x[i] += alpha * p[i];
+            const Real ri = r[i] - alpha * q[i];
+            r[i] = ri;
+            return ri * ri;
+          });
+    }
     result.iterations = it;
     result.relative_residual = std::sqrt(rr) / bnorm;
     if (!std::isfinite(result.relative_residual)) break;
@@ -158,9 +144,11 @@ SolveResult PcgSolver::solve(const CsrView& a, exec::View<const Real> rhs, exec:
       result.converged = true;
       break;
     }
-    mg.apply(r, z);
-    const Real rz_next = exec::reduce_sum<Real>(
-        b, "pcg_rz", n, MPS_LAMBDA(std::size_t i) { return r[i] * z[i]; });
+    if constexpr (!pointwise) {
+      precond.apply(r, z);
+      rz_next = exec::reduce_sum<Real>(
+          b, "pcg_rz", n, MPS_LAMBDA(std::size_t i) { return r[i] * z[i]; });
+    }
     const Real beta = rz_next / rz;
     rz = rz_next;
     exec::parallel_for(
@@ -168,5 +156,12 @@ SolveResult PcgSolver::solve(const CsrView& a, exec::View<const Real> rhs, exec:
   }
   return result;
 }
+
+template SolveResult PcgSolver::solve(const CsrView&, exec::View<const Real>, exec::View<Real>,
+                                      NoPreconditioner&, Real, int);
+template SolveResult PcgSolver::solve(const CsrView&, exec::View<const Real>, exec::View<Real>,
+                                      JacobiPreconditioner&, Real, int);
+template SolveResult PcgSolver::solve(const CsrView&, exec::View<const Real>, exec::View<Real>,
+                                      MultigridPreconditioner&, Real, int);
 
 }  // namespace mps::ppe

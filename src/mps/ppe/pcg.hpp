@@ -1,10 +1,10 @@
 #pragma once
 // Preconditioned conjugate gradients on exec primitives (runs on host and
-// device). Two fused passes per iteration: q = A p with (p, q), then the
-// x/r updates with z = M^-1 r and (r, z), (r, r).
+// device), one algorithm for every preconditioner.
 #include "mps/exec/buffer.hpp"
 #include "mps/ppe/csr_matrix.hpp"
 #include "mps/ppe/multigrid.hpp"
+#include "mps/ppe/preconditioners.hpp"
 
 namespace mps::ppe {
 
@@ -18,16 +18,15 @@ class PcgSolver {
  public:
   explicit PcgSolver(exec::Backend b) : r_(b), z_(b), p_(b), q_(b), backend_(b) {}
 
-  /// Solves A x = b from the initial guess in x. inv_diag holds the Jacobi
-  /// preconditioner (1 / A_ii); an empty view means no preconditioner.
+  /// Solves A x = b from the initial guess in x, to ||b - A x|| <= tolerance
+  /// ||b||, with z = M^-1 r by m: NoPreconditioner, JacobiPreconditioner
+  /// (preconditioners.hpp) or MultigridPreconditioner (set up for a). A
+  /// pointwise m is fused into the CG's passes (two per iteration: q = A p
+  /// with (p, q), then the x/r updates with z, (r, z) and (r, r)); any other
+  /// is a pass of its own, and (r, z) then a fourth.
+  template <class Preconditioner>
   SolveResult solve(const CsrView& a, exec::View<const Real> b, exec::View<Real> x,
-                    exec::View<const Real> inv_diag, Real tolerance, int max_iterations);
-
-  /// The same with z = M^-1 r one multigrid cycle (mg must be set up for
-  /// a). The cycle is a separate pass, so an iteration has four: q = A p
-  /// with (p, q); x, r with (r, r); the cycle; (r, z); then p.
-  SolveResult solve(const CsrView& a, exec::View<const Real> b, exec::View<Real> x,
-                    MultigridPreconditioner& mg, Real tolerance, int max_iterations);
+                    Preconditioner& m, Real tolerance, int max_iterations);
 
  private:
   void resize_work(std::size_t n);

@@ -106,12 +106,6 @@ void start_pnd_history(exec::Backend b, ParticleView<D> p) {
       });
 }
 
-template <int D>
-void zero_pressure(exec::Backend b, ParticleView<D> p) {
-  exec::parallel_for(
-      b, "pressure_zero", p.n, MPS_LAMBDA(std::size_t i) { p.pressure[i] = 0; });
-}
-
 /// g[i] = first + i for the owned particles (nvcc: no extended lambda in a
 /// private member function).
 inline void number_rows(exec::Backend b, std::size_t n, std::int64_t first,
@@ -138,10 +132,7 @@ Solver<D>::Solver(const SolverParams& params, ParticleSet<D>& particles, double 
       particles_(particles),
       backend_(particles.backend()),
       neighbors_(particles.backend()),
-      system_(particles.backend()),
-      pcg_(particles.backend()),
-      multigrid_(particles.backend()),
-      cell_coords_(particles.backend()),
+      pressure_(particles.backend(), params),
       vec_scratch_(particles.backend()),
       real_scratch_(particles.backend()),
       flag_scratch_(particles.backend()),
@@ -246,8 +237,7 @@ StepReport Solver<D>::step() {
       global_sum(double(ops::detect_free_surface(b, p, nl, params_, constants_))));
   refresh(particles_.surface);
 
-  system_.assemble(p, nl, params_, constants_, dt);
-  if (!params_.ppe_warm_start) detail::zero_pressure(b, p);
+  pressure_.assemble(p, nl, constants_, dt);
   const ppe::SolveResult solve = solve_pressure(p);
   rep.ppe_iterations = solve.iterations;
   rep.ppe_residual = solve.relative_residual;
@@ -331,33 +321,17 @@ double Solver<D>::global_max(double v) {
 
 template <int D>
 ppe::SolveResult Solver<D>::solve_pressure(ParticleView<D> p) {
-  const ppe::CsrView a = system_.matrix().view();
-  if (external_) {
+  ppe::GlobalRows rows;
+  if (pressure_.uses_external()) {
     // The outside solver numbers unknowns globally: rank by rank, owned
     // particles in order; a ghost column takes its owner's number.
-    const std::size_t n = particles_.size();
-    global_index_.resize(n);
-    const std::int64_t first = exchange_ ? exchange_->first_global_index() : 0;
-    detail::number_rows(backend_, p.n, first, global_index_.view());
+    global_index_.resize(particles_.size());
+    rows.first = exchange_ ? exchange_->first_global_index() : 0;
+    detail::number_rows(backend_, p.n, rows.first, global_index_.view());
     refresh(global_index_);
-    return external_->solve(a, global_index_.cview(), first, system_.rhs(), p.pressure,
-                            params_.ppe_tolerance, params_.ppe_max_iterations);
+    rows.index = global_index_.cview();
   }
-  if (params_.preconditioner == Preconditioner::multigrid) {
-    // Aggregates from the particles' cells; a grid that breaks the
-    // multigrid's contract (it cannot with cells >= re_laplacian) falls
-    // back to Jacobi for this step rather than stopping the run.
-    int dims[3];
-    ppe::aggregation_cells<D>(backend_, neighbors_.grid(), constants_.re_max,
-                              constants_.re_laplacian, p.pos, cell_coords_, dims);
-    if (multigrid_.setup(a, cell_coords_.cview(), dims))
-      return pcg_.solve(a, system_.rhs(), p.pressure, multigrid_, params_.ppe_tolerance,
-                        params_.ppe_max_iterations);
-  }
-  return pcg_.solve(a, system_.rhs(), p.pressure,
-                    params_.preconditioner == Preconditioner::none ? exec::View<const Real>{}
-                                                                   : system_.inv_diag(),
-                    params_.ppe_tolerance, params_.ppe_max_iterations);
+  return pressure_.solve(p, neighbors_.grid(), constants_, rows);
 }
 
 template <int D>

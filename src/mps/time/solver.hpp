@@ -9,11 +9,8 @@
 #include "mps/core/particle_set.hpp"
 #include "mps/core/scheme_constants.hpp"
 #include "mps/neighbor/neighbor_search.hpp"
-#include "mps/ppe/aggregation_grid.hpp"
 #include "mps/ppe/external_solver.hpp"
-#include "mps/ppe/multigrid.hpp"
-#include "mps/ppe/pcg.hpp"
-#include "mps/ppe/pressure_system.hpp"
+#include "mps/ppe/pressure_solver.hpp"
 #include "mps/time/domain_exchange.hpp"
 #include "mps/time/step_report.hpp"
 
@@ -44,7 +41,7 @@ class Solver {
   /// solver; null means serial, or our own PCG. Call before initialize().
   void set_distribution(DomainExchange<D>* ex, ppe::ExternalSolver* external) {
     exchange_ = ex;
-    external_ = external;
+    pressure_.set_external(external);
   }
 
   /// Particles this rank owns (all of them when serial); the ghosts follow.
@@ -99,17 +96,13 @@ class Solver {
   ParticleSet<D>& particles_;
   exec::Backend backend_;
   NeighborSearch<D> neighbors_;
-  ppe::PressureSystem<D> system_;
-  ppe::PcgSolver pcg_;
-  ppe::MultigridPreconditioner multigrid_;
-  exec::Buffer<ppe::CellCoord> cell_coords_;  ///< aggregation cells of the particles
+  ppe::PressureSolver<D> pressure_;
   exec::Buffer<Vec<D>> vec_scratch_;
   exec::Buffer<Real> real_scratch_;
   exec::Buffer<std::uint8_t> flag_scratch_;
   exec::Buffer<Vec<D>> search_pos_;
-  exec::Buffer<std::int64_t> global_index_;  ///< PPE row of each particle, for external_
+  exec::Buffer<std::int64_t> global_index_;  ///< PPE row of each particle, for PETSc
   DomainExchange<D>* exchange_ = nullptr;
-  ppe::ExternalSolver* external_ = nullptr;
   double time_ = 0;
   long step_ = 0;
   int consecutive_ppe_failures_ = 0;
