@@ -12,6 +12,8 @@ add_library(mps_io STATIC
   pvd_collection.cpp
   stats_csv.cpp
   summary_json.cpp
-  checkpoint.cpp)
+  frame_writer.cpp
+  checkpoint.cpp
+  checkpoint_writer.cpp)
 target_link_libraries(mps_io PUBLIC mps_core tomlplusplus::tomlplusplus spdlog::spdlog fmt::fmt
                       nlohmann_json::nlohmann_json)

@@ -1,0 +1,60 @@
+#include "mps/app/scheme_log.hpp"
+
+#include <fmt/format.h>
+
+#include <string>
+
+#include "mps/setup/lattice_shear_moduli.hpp"
+#include "mps/setup/speed_limit.hpp"
+
+namespace mps::app {
+
+namespace {
+
+/// The shear moduli of the particle lattice under the kondo2007 potential:
+/// negative ones mean that a resting drop deforms by itself, positive ones
+/// that small deformations are elastic (docs/validation.md, "Why the drops
+/// do not rest").
+void log_lattice_shear_moduli(spdlog::logger& log, int dim, const SolverParams& s) {
+  const ShearModuli g = kondo2007_lattice_shear_moduli(dim, s.re_surface_tension);
+  const double unit = s.surface_tension / s.particle_spacing;  // sigma / l0, Pa
+  const std::string moduli =
+      fmt::format("(C11 - C12)/2 = {:.3g} Pa, C44 = {:.3g} Pa on the perfect lattice",
+                  g.axes * unit, g.diagonal * unit);
+  if (g.axes < 0 || g.diagonal < 0)
+    log.warn(
+        "kondo2007: shear moduli {}: the lattice is unstable to shear at re_st = {} l0, and "
+        "a drop at rest deforms by itself (docs/validation.md)",
+        moduli, s.re_surface_tension);
+  else
+    log.info(
+        "kondo2007: shear moduli {}: small deformations of a drop of radius R are resisted "
+        "elastically, about G R / sigma times more than by capillarity (docs/validation.md)",
+        moduli);
+}
+
+}  // namespace
+
+void log_scheme(spdlog::logger& log, const Case& c, int dim, const SchemeConstants& k,
+                bool speed_limit_is_automatic) {
+  log.info("scheme: source term {}, gradient {}, surface tension {}",
+           c.solver.source_term == SourceTerm::standard ? "standard" : "kondo_koshizuka2011",
+           c.solver.gradient == Gradient::standard ? "standard" : "iribe_nakaza2011",
+           c.solver.surface_tension_model == SurfaceTensionModel::none ? "none" : "kondo2007");
+  log.info("lattice: n0(pnd) = {:.6f}, n0(laplacian) = {:.6f}, lambda = {:.6f} l0^2", k.n0_pnd,
+           k.n0_laplacian, k.lambda_laplacian / (k.l0 * k.l0));
+  if (k.st_coefficient != 0)
+    log.info("kondo2007: C = {:.6e}, C_fluid-wall = {:.6e} (sigma = {} N/m)", k.st_coefficient,
+             k.st_wall_coefficient, c.solver.surface_tension);
+  if (k.st_coefficient != 0) log_lattice_shear_moduli(log, dim, c.solver);
+  if (c.solver.speed_limit > 0)
+    log.info("speed limit: {:.4g} m/s ({})", c.solver.speed_limit,
+             speed_limit_is_automatic
+                 ? fmt::format("automatic: {:g} x the reference speed, docs/robustness.md",
+                               kSpeedLimitFactor)
+                 : "simulation.speed_limit");
+  else
+    log.info("speed limit: none (no gravity, initial velocity or surface tension sets a scale)");
+}
+
+}  // namespace mps::app
