@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <string>
@@ -140,13 +139,10 @@ int run_dimension(const Case& c, const RunOptions& o, exec::Backend backend,
   SummaryObserver<D> summary(log, c, kinds, backend, solver.time(), progress, dist.exchange.get());
   DivergencePolicy<D> divergence(log, frames, checkpoints, dir, backend);
 
-  // In this order: each step's stats row, then its log lines in the order
-  // they always had.
-  std::vector<RunObserver<D>*> observers;
-  if (stats) observers.push_back(&*stats);
-  for (RunObserver<D>* o : std::initializer_list<RunObserver<D>*>{&warnings, &frames, &checkpoints,
-                                                                  &progress_lines, &summary})
-    observers.push_back(o);
+  // Called in this order, which is that of each step's log lines.
+  std::vector<RunObserver<D>*> observers{&warnings, &frames, &checkpoints, &progress_lines,
+                                         &summary};
+  if (stats) observers.insert(observers.begin(), &*stats);
   const RunLimits limits{c.end_time, 1e-9 * c.output_interval, c.max_steps};
   return run_loop<D>(solver, limits, observers, divergence) == RunEnd::diverged ? kExitDiverged
                                                                                 : kExitOk;
