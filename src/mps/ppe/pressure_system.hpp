@@ -1,11 +1,8 @@
 #pragma once
-// Assembly of the pressure Poisson equation, scaled by 1/rho:
-//   A_ij = -(2d / (lambda n0)) w_ij / rho              (j an unknown neighbour)
-//   A_ii =  sum_j (2d / (lambda n0)) w_ij / rho + alpha_c / dt^2
-//   b_i  =  source term (see kernels/source_term.hpp)
-// Unknowns are fluid and wall particles off the free surface. Surface
-// particles are Dirichlet p = 0 (identity rows; their columns vanish, which
-// keeps A symmetric); dummy particles take no part in the PPE.
+// Assembly of the pressure Poisson equation, scaled by 1/rho: the rows of
+// kernels/ppe_coefficients.hpp (Laplacian pair weights, Dirichlet p = 0 on
+// the free surface, no dummy unknowns) and the source term of
+// kernels/source_term.hpp, into one CSR matrix.
 #include "mps/core/params.hpp"
 #include "mps/core/particle_set.hpp"
 #include "mps/core/scheme_constants.hpp"
