@@ -188,6 +188,23 @@ MPS_HD inline int slot_of(const CellCoord& ci, const CellCoord& cj) {
   return s;
 }
 
+/// Calls f(k, J) for each entry k of the fine rows of aggregate c whose
+/// column belongs to an aggregate J (rows in no aggregate are skipped): the
+/// couplings that the Galerkin count and fill both visit, in one order.
+template <class F>
+MPS_HD inline void for_each_coarse_coupling(const CsrView& m, exec::View<const Index> agg,
+                                            exec::View<const Index> rows,
+                                            exec::View<const Index> member_ptr, std::size_t c,
+                                            F& f) {
+  for (Index q = member_ptr[c]; q < member_ptr[c + 1]; ++q) {
+    const std::size_t i = static_cast<std::size_t>(rows[static_cast<std::size_t>(q)]);
+    for (Offset k = m.row_ptr[i]; k < m.row_ptr[i + 1]; ++k) {
+      const Index J = agg[static_cast<std::size_t>(m.col[k])];
+      if (J >= 0) f(k, J);
+    }
+  }
+}
+
 /// A_c = P^T A P into `out` (the next level's operator), coarse row by
 /// coarse row: the members' entries are summed in a fixed order into the
 /// 3^3 slots of the neighbouring coarse cells. Returns false if an entry
@@ -208,18 +225,14 @@ bool galerkin(exec::Backend b, MultigridPreconditioner::Level& L, CsrMatrix& out
         std::uint32_t bits = 0;
         long long bad = 0;
         const CellCoord ci = cc[c];
-        for (Index q = mp[c]; q < mp[c + 1]; ++q) {
-          const std::size_t i = static_cast<std::size_t>(rows[static_cast<std::size_t>(q)]);
-          for (Offset k = m.row_ptr[i]; k < m.row_ptr[i + 1]; ++k) {
-            const Index J = agg[static_cast<std::size_t>(m.col[k])];
-            if (J < 0) continue;
-            const int s = slot_of(ci, cc[static_cast<std::size_t>(J)]);
-            if (s < 0)
-              ++bad;
-            else
-              bits |= 1u << s;
-          }
-        }
+        auto mark = [&](Offset, Index J) {
+          const int s = slot_of(ci, cc[static_cast<std::size_t>(J)]);
+          if (s < 0)
+            ++bad;
+          else
+            bits |= 1u << s;
+        };
+        for_each_coarse_coupling(m, agg, rows, mp, c, mark);
         Index count = 0;
         for (int s = 0; s < kSlots; ++s) count += (bits >> s) & 1u;
         mask[c] = bits;
@@ -245,16 +258,12 @@ bool galerkin(exec::Backend b, MultigridPreconditioner::Level& L, CsrMatrix& out
           which[s] = -1;
         }
         const CellCoord ci = cc[c];
-        for (Index q = mp[c]; q < mp[c + 1]; ++q) {
-          const std::size_t i = static_cast<std::size_t>(rows[static_cast<std::size_t>(q)]);
-          for (Offset k = m.row_ptr[i]; k < m.row_ptr[i + 1]; ++k) {
-            const Index J = agg[static_cast<std::size_t>(m.col[k])];
-            if (J < 0) continue;
-            const int s = slot_of(ci, cc[static_cast<std::size_t>(J)]);
-            sum[s] += m.val[k];
-            which[s] = J;
-          }
-        }
+        auto add = [&](Offset k, Index J) {
+          const int s = slot_of(ci, cc[static_cast<std::size_t>(J)]);
+          sum[s] += m.val[k];
+          which[s] = J;
+        };
+        for_each_coarse_coupling(m, agg, rows, mp, c, add);
         // Diagonal first (as in the fine matrix), then the neighbours in slot order.
         Offset k = row_ptr[c];
         col[k] = static_cast<Index>(c);
