@@ -1,14 +1,23 @@
-// Kernel unit tests on perfect and jittered lattices.
+// Kernel unit tests on perfect and jittered lattices. The pure functions are
+// tested on the host directly; the suite KernelsOnBackend runs on every
+// backend the build has (tests/support/backends.hpp): the kernels evaluated
+// in a launch against the host, the neighbour loop (for_each_neighbor) with
+// a kind filter and radius, and the production operators (ops::compute_pnd,
+// ops::explicit_acceleration) on lattices of particles.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "../support/backends.hpp"
+#include "kernel_launches.hpp"
+#include "mps/core/scheme_constants.hpp"
 #include "mps/kernels/collision.hpp"
 #include "mps/kernels/gradient_iribe_nakaza2011.hpp"
 #include "mps/kernels/gradient_standard.hpp"
@@ -17,6 +26,8 @@
 #include "mps/kernels/source_term.hpp"
 #include "mps/kernels/surface_tension_kondo2007.hpp"
 #include "mps/kernels/weight.hpp"
+#include "mps/neighbor/neighbor_search.hpp"
+#include "mps/operators/operators.hpp"
 
 namespace mps {
 namespace {
@@ -150,27 +161,6 @@ TEST(Gradient, IribeNakazaFallsBackOnOneSidedNeighbourhood) {
   EXPECT_TRUE(fb);
 }
 
-template <int D>
-double laplacian_of_quadratic(double re, double jitter) {
-  const auto offsets = lattice_offsets<D>(re, jitter, 3);
-  const auto lc = kernels::lattice_constants(D, re);
-  // phi = |x|^2 + 0.3 x_0 around x_i = 0: phi_j - phi_i = |r|^2 + 0.3 r_0.
-  double s = 0;
-  for (const auto& r : offsets) s += (norm2(r) + 0.3 * r[0]) * weight(norm(r), re);
-  return kernels::laplacian_coefficient(D, lc.n0, lc.lambda) * s;
-}
-
-TEST(Laplacian, QuadraticField) {
-  // The exact value is 2d. With the lattice lambda the model is exact on a
-  // perfect lattice by construction (lambda = sum r^2 w / sum w), to round-off.
-  EXPECT_NEAR(laplacian_of_quadratic<2>(3.1, 0.0), 4.0, 1e-12);
-  EXPECT_NEAR(laplacian_of_quadratic<3>(2.1, 0.0), 6.0, 1e-12);
-  // On a lattice jittered by 5 % of l0 the sums change at first order in the
-  // jitter amplitude; 5 % is the tolerance that follows.
-  EXPECT_NEAR(laplacian_of_quadratic<2>(3.1, 0.05), 4.0, 0.05 * 4.0);
-  EXPECT_NEAR(laplacian_of_quadratic<3>(2.1, 0.05), 6.0, 0.05 * 6.0);
-}
-
 TEST(SourceTerm, KondoKoshizukaWithBetaGammaOneIsStandard) {
   const auto kk = kernels::kondo_koshizuka2011_source(1.0, 1.0);
   const auto st = kernels::standard_source(1.0);
@@ -251,6 +241,245 @@ TEST(Collision, ConservesMomentumAndOnlyActsWhenApproaching) {
   EXPECT_EQ(none[0], 0.0);
   EXPECT_EQ(none[1], 0.0);
 }
+
+// ---- On every backend ------------------------------------------------------
+
+class KernelsOnBackend : public test::BackendTest {};
+
+// The kernels evaluated in a launch on the backend against the same inline
+// function called here. On the host: the same bits. On CUDA nvcc contracts
+// a * b + c into fused multiply-adds, which skips the rounding of a product:
+// a change of at most an ulp of one term, and no term of these functions is
+// larger than a few times the function's largest value over the samples, so
+// 16 eps of that value bounds the difference.
+TEST_P(KernelsOnBackend, PureKernelsMatchTheHost) {
+  const exec::Backend b = backend();
+  const std::size_t n = 1000;
+  std::vector<Real> x(n);
+  for (std::size_t i = 0; i < n; ++i) x[i] = Real(i + 1) / Real(n);
+  exec::Buffer<Real> xb(b), out(b, n * test::kKernelValues);
+  exec::assign_from_host(xb, x);
+  test::evaluate_kernel_samples(b, xb.cview(), out.view());
+  const std::vector<Real> got = exec::to_host_vector(out);
+  std::vector<Real> want(n * test::kKernelValues);
+  for (std::size_t i = 0; i < n; ++i) {
+    Real v[test::kKernelValues];
+    test::kernel_samples(x[i], v);
+    for (int k = 0; k < test::kKernelValues; ++k) want[static_cast<std::size_t>(k) * n + i] = v[k];
+  }
+  for (int k = 0; k < test::kKernelValues; ++k) {
+    double scale = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      scale = std::fmax(scale, std::fabs(want[static_cast<std::size_t>(k) * n + i]));
+    EXPECT_GT(scale, 0) << "value " << k;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t at = static_cast<std::size_t>(k) * n + i;
+      if (b == exec::Backend::host)
+        ASSERT_EQ(got[at], want[at]) << "value " << k << " sample " << i;
+      else
+        ASSERT_NEAR(got[at], want[at], 16 * std::numeric_limits<Real>::epsilon() * scale)
+            << "value " << k << " sample " << i;
+    }
+  }
+}
+
+/// Fluid particles on the lattice l0 * {-m .. m}^D, each but the one at the
+/// origin jittered by up to jitter l0 per axis.
+template <int D>
+ParticleSet<D> lattice_particles(int m, Real l0, double jitter, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-jitter, jitter);
+  const int side = 2 * m + 1;
+  const int total = D == 2 ? side * side : side * side * side;
+  ParticleSet<D> p(exec::Backend::host, static_cast<std::size_t>(total));
+  for (int t = 0; t < total; ++t) {
+    const int k[3] = {t % side - m, (t / side) % side - m, t / (side * side) - m};
+    const bool origin = k[0] == 0 && k[1] == 0 && (D == 2 || k[2] == 0);
+    Vec<D> x;
+    for (int d = 0; d < D; ++d) x[d] = (k[d] + (origin ? 0.0 : u(rng))) * l0;
+    const auto i = static_cast<std::size_t>(t);
+    p.pos.data()[i] = x;
+    p.vel.data()[i] = Vec<D>::zero();
+    p.pressure.data()[i] = p.pnd.data()[i] = p.pnd_k.data()[i] = p.pnd_km1.data()[i] = 0;
+    p.kind.data()[i] = kind_code(Kind::fluid);
+    p.surface.data()[i] = 0;
+    p.id.data()[i] = t;
+  }
+  return p;
+}
+
+/// Whether x (on the lattice of lattice_particles) has its whole
+/// neighbourhood of radius re (in l0) inside the lattice.
+template <int D>
+bool interior(const Vec<D>& x, int m, Real l0, double re) {
+  for (int d = 0; d < D; ++d)
+    if (std::fabs(x[d]) > (m - std::ceil(re)) * l0 * (1 + 1e-9)) return false;
+  return true;
+}
+
+SolverParams lattice_params(int dim, Real l0) {
+  SolverParams s;
+  s.dimension = dim;
+  s.particle_spacing = l0;
+  s.re_laplacian = dim == 3 ? 2.1 : 3.1;  // the case schema's defaults
+  return s;
+}
+
+// ops::compute_pnd (for_each_neighbor + kernels::PndSum) on a perfect
+// lattice gives the lattice's n0 at every interior particle. The pair
+// weights differ from the lattice sum's by the rounding of r^2, sqrt(r^2)
+// and re/r (a few eps of re/r <= 3.1 each, FMA or not), the sums by their
+// order: at most 30 pairs x 13 eps, 400 eps < 1e-13 n0 (n0 >= 6.5).
+template <int D>
+void expect_lattice_pnd(exec::Backend b, double re) {
+  const Real l0 = 0.01;
+  const int m = 6;
+  const ParticleSet<D> host = lattice_particles<D>(m, l0, 0.0, 1);
+  ParticleSet<D> p(b);
+  p.copy_from(host);
+  NeighborSearch<D> nb(b);
+  nb.update(p, Real(re) * l0, false);
+  exec::Buffer<Real> out(b, p.size());
+  ops::compute_pnd<D>(b, p.view(), nb.list(), Real(re) * l0, out.view());
+  const std::vector<Real> pnd = exec::to_host_vector(out);
+  const double n0 = kernels::lattice_constants(D, re).n0;
+  int checked = 0;
+  for (std::size_t i = 0; i < host.size(); ++i) {
+    if (!interior<D>(host.pos.data()[i], m, l0, re)) continue;
+    EXPECT_NEAR(pnd[i], n0, 1e-13 * n0) << "D " << D << " re " << re << " particle " << i;
+    ++checked;
+  }
+  EXPECT_GT(checked, 0);
+}
+
+TEST_P(KernelsOnBackend, PndOfPerfectLatticeIsLatticeN0) {
+  expect_lattice_pnd<2>(backend(), 2.1);
+  expect_lattice_pnd<2>(backend(), 3.1);
+  expect_lattice_pnd<3>(backend(), 2.1);
+}
+
+/// <lap phi> at the particles, through ops::explicit_acceleration with
+/// nu = 1, no gravity and no surface tension: the Laplacian model of the
+/// production path (for_each_neighbor + kernels::ExplicitPairForces, whose
+/// viscous part is kernels::LaplacianSum) applied to u_0 = phi.
+/// phi = |x|^2 + 0.3 l0 x_0 (x from the origin particle, which is not jittered;
+/// in units of l0 the field |x|^2 + 0.3 x_0 of the lattice-offset tests).
+template <int D>
+std::vector<Vec<D>> laplacian_of_quadratic(exec::Backend b, int m, double jitter,
+                                           ParticleSet<D>& host) {
+  const Real l0 = 0.01;
+  host = lattice_particles<D>(m, l0, jitter, 3);
+  for (std::size_t i = 0; i < host.size(); ++i) {
+    const Vec<D> x = host.pos.data()[i];
+    host.vel.data()[i][0] = norm2(x) + Real(0.3) * l0 * x[0];
+  }
+  SolverParams s = lattice_params(D, l0);
+  s.kinematic_viscosity = 1;
+  s.gravity = {0, 0, 0};
+  const SchemeConstants c = make_scheme_constants(s);
+  EXPECT_EQ(c.st_coefficient, 0);
+  ParticleSet<D> p(b);
+  p.copy_from(host);
+  NeighborSearch<D> nb(b);
+  nb.update(p, c.re_max, false);
+  exec::Buffer<Vec<D>> acc(b, p.size());
+  ops::explicit_acceleration<D>(b, p.view(), nb.list(), s, c, acc.view());
+  return exec::to_host_vector(acc);
+}
+
+// The exact value is 2d. With the lattice lambda the model is exact on a
+// perfect lattice by construction (lambda = sum r^2 w / sum w, and
+// sum r w = 0 by symmetry), to round-off: phi and its differences carry
+// about 256 eps l0^2 (|x| <= 8 l0), times 2d / lambda (lambda >= 2.6 l0^2
+// in these units): below 1e-13, on either backend (FMA or not).
+template <int D>
+void expect_exact_on_perfect_lattice(exec::Backend b) {
+  const int m = D == 2 ? 8 : 5;
+  const double re = D == 2 ? 3.1 : 2.1;
+  ParticleSet<D> host(exec::Backend::host);
+  const std::vector<Vec<D>> acc = laplacian_of_quadratic<D>(b, m, 0.0, host);
+  int checked = 0;
+  for (std::size_t i = 0; i < host.size(); ++i) {
+    if (!interior<D>(host.pos.data()[i], m, Real(0.01), re)) continue;
+    EXPECT_NEAR(acc[i][0], 2.0 * D, 1e-12) << "D " << D << " particle " << i;
+    for (int d = 1; d < D; ++d) EXPECT_EQ(acc[i][d], 0.0);
+    ++checked;
+  }
+  EXPECT_GT(checked, 0);
+}
+
+// On a lattice jittered by 5 % of l0 (the origin particle fixed) the sums
+// change at first order in the jitter amplitude; 5 % is the tolerance that
+// follows. Checked at the origin, where phi is centred.
+template <int D>
+double laplacian_at_origin_of_jittered_lattice(exec::Backend b) {
+  ParticleSet<D> host(exec::Backend::host);
+  const std::vector<Vec<D>> acc = laplacian_of_quadratic<D>(b, 4, 0.05, host);
+  for (std::size_t i = 0; i < host.size(); ++i)
+    if (norm2(host.pos.data()[i]) == 0) return acc[i][0];
+  ADD_FAILURE() << "no particle at the origin";
+  return 0;
+}
+
+TEST_P(KernelsOnBackend, LaplacianOfQuadraticField) {
+  expect_exact_on_perfect_lattice<2>(backend());
+  expect_exact_on_perfect_lattice<3>(backend());
+  EXPECT_NEAR(laplacian_at_origin_of_jittered_lattice<2>(backend()), 4.0, 0.05 * 4.0);
+  EXPECT_NEAR(laplacian_at_origin_of_jittered_lattice<3>(backend()), 6.0, 0.05 * 6.0);
+}
+
+// for_each_neighbor shows a functor exactly the pairs of the list inside its
+// radius (a smaller one than the list's) that pass the kind filter: the
+// count and the sum of j exactly, the sum of r^2 to its summation order
+// (at most 2 x 40 eps of the sum). A jittered lattice, every third particle
+// a dummy. (A pair within an ulp of the radius could flip under FMA; with
+// a random jitter there is none.)
+template <int D>
+void expect_neighbor_visits(exec::Backend b) {
+  const Real l0 = 0.01, radius = Real(2.1) * l0;
+  ParticleSet<D> host = lattice_particles<D>(D == 2 ? 7 : 4, l0, 0.2, 5);
+  for (std::size_t i = 0; i < host.size(); ++i)
+    if (i % 3 == 1) host.kind.data()[i] = kind_code(Kind::dummy);
+  ParticleSet<D> p(b);
+  p.copy_from(host);
+  NeighborSearch<D> nb(b);
+  nb.update(p, Real(3.1) * l0, false);
+  const std::size_t n = host.size();
+  exec::Buffer<Index> count(b, n);
+  exec::Buffer<std::int64_t> sum_j(b, n);
+  exec::Buffer<Real> sum_r2(b, n);
+  test::visit_non_dummy_neighbors<D>(b, p.view(), nb.list(), radius, count.view(), sum_j.view(),
+                                     sum_r2.view());
+  const std::vector<Index> got_count = exec::to_host_vector(count);
+  const std::vector<std::int64_t> got_j = exec::to_host_vector(sum_j);
+  const std::vector<Real> got_r2 = exec::to_host_vector(sum_r2);
+  int visited = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    Index want_count = 0;
+    std::int64_t want_j = 0;
+    Real want_r2 = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j == i || host.kind.data()[j] == kind_code(Kind::dummy)) continue;
+      const Real r2 = norm2(host.pos.data()[j] - host.pos.data()[i]);
+      if (!(r2 < radius * radius)) continue;
+      ++want_count;
+      want_j += static_cast<std::int64_t>(j);
+      want_r2 += r2;
+    }
+    ASSERT_EQ(got_count[i], want_count) << "particle " << i;
+    ASSERT_EQ(got_j[i], want_j) << "particle " << i;
+    EXPECT_NEAR(got_r2[i], want_r2, 80 * std::numeric_limits<Real>::epsilon() * want_r2);
+    visited += want_count;
+  }
+  EXPECT_GT(visited, static_cast<int>(n));
+}
+
+TEST_P(KernelsOnBackend, ForEachNeighborVisitsThePairsInsideRadiusAndFilter) {
+  expect_neighbor_visits<2>(backend());
+  expect_neighbor_visits<3>(backend());
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, KernelsOnBackend, test::all_backends(), test::backend_name);
 
 }  // namespace
 }  // namespace mps

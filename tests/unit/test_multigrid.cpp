@@ -1,6 +1,9 @@
 // The multigrid preconditioner of the PPE: Galerkin operators, a symmetric
 // positive definite V-cycle, the same solution as Jacobi-PCG and Eigen, far
-// fewer iterations than Jacobi, determinism, and the solver's use of it.
+// fewer iterations than Jacobi, determinism, and the solver's use of it; on
+// every backend the build has (tests/support/backends.hpp). The tanks are
+// built on the host; the hierarchy is set up and applied on the backend
+// under test from copies of the host matrix and cells.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -10,6 +13,8 @@
 #include <random>
 #include <vector>
 
+#include "../support/backends.hpp"
+#include "../support/on_backend.hpp"
 #include "../support/tank.hpp"
 #include "mps/neighbor/neighbor_search.hpp"
 #include "mps/operators/operators.hpp"
@@ -68,6 +73,20 @@ struct Tank {
   ppe::CsrView a() const { return sys.matrix().view(); }
 };
 
+/// A tank's matrix, b, inverse diagonal and aggregation cells copied into backend b.
+struct TankOn {
+  test::CsrOn matrix;
+  exec::Buffer<Real> rhs, inv_diag;
+  exec::Buffer<ppe::CellCoord> coords;
+  template <int D>
+  TankOn(exec::Backend b, const Tank<D>& t) : matrix(b, t.a()), rhs(b), inv_diag(b), coords(b) {
+    test::copy_view(rhs, t.sys.rhs());
+    test::copy_view(inv_diag, t.sys.inv_diag());
+    test::copy_view(coords, t.coords.cview());
+  }
+  ppe::CsrView a() const { return matrix.view(); }
+};
+
 Tank<2> small_2d() {
   return Tank<2>({0.3, 0.2, 0}, {0.3, 0.3, 0}, 0.01);
 }
@@ -79,7 +98,9 @@ Tank<3> mid_3d() {
   return Tank<3>({0.2, 0.15, 0.1}, {0.3, 0.2, 0.1}, 0.005);
 }
 
-Eigen::SparseMatrix<double> to_eigen(const ppe::CsrView& m) {
+/// A matrix of any space in Eigen.
+Eigen::SparseMatrix<double> to_eigen(const ppe::CsrView& view) {
+  const test::HostCsr m(view);
   std::vector<Eigen::Triplet<double>> t;
   for (std::size_t i = 0; i < m.rows; ++i)
     for (Offset k = m.row_ptr[i]; k < m.row_ptr[i + 1]; ++k)
@@ -97,8 +118,9 @@ std::vector<double> random_vector(std::size_t n, unsigned seed) {
   return v;
 }
 
-std::vector<double> apply_cycle(ppe::MultigridPreconditioner& mg, const std::vector<double>& r) {
-  exec::Buffer<Real> rb(kHost), zb(kHost, r.size());
+std::vector<double> apply_cycle(exec::Backend b, ppe::MultigridPreconditioner& mg,
+                                const std::vector<double>& r) {
+  exec::Buffer<Real> rb(b), zb(b, r.size());
   exec::assign_from_host(rb, r);
   mg.apply(rb.cview(), zb.view());
   return exec::to_host_vector(zb);
@@ -110,17 +132,21 @@ double dot(const std::vector<double>& a, const std::vector<double>& b) {
   return s;
 }
 
-TEST(Multigrid, CoarseOperatorsAreGalerkinProducts) {
+class Multigrid : public test::BackendTest {};
+
+TEST_P(Multigrid, CoarseOperatorsAreGalerkinProducts) {
   Tank<3> t = small_3d();
+  const TankOn on(backend(), t);
   ppe::MultigridOptions o;
   o.coarsest_rows = 8;  // several levels even on this small tank
-  ppe::MultigridPreconditioner mg(kHost, o);
-  ASSERT_TRUE(mg.setup(t.a(), t.coords.cview(), t.dims));
+  ppe::MultigridPreconditioner mg(backend(), o);
+  ASSERT_TRUE(mg.setup(on.a(), on.coords.cview(), t.dims));
   ASSERT_GE(mg.levels().size(), 3u);
   for (std::size_t l = 0; l + 1 < mg.levels().size(); ++l) {
     const Eigen::SparseMatrix<double> a = to_eigen(mg.matrix(l));
     const Eigen::SparseMatrix<double> ac = to_eigen(mg.matrix(l + 1));
-    const exec::View<const Index> agg = mg.aggregates(l);
+    const std::vector<Index> agg = test::host_copy(mg.aggregates(l));
+    const std::vector<Offset> row_ptr = test::host_copy(mg.matrix(l).row_ptr);
     std::vector<Eigen::Triplet<double>> pt;
     for (std::size_t i = 0; i < agg.size(); ++i)
       if (agg[i] >= 0) pt.emplace_back(static_cast<int>(i), agg[i], 1.0);
@@ -133,7 +159,7 @@ TEST(Multigrid, CoarseOperatorsAreGalerkinProducts) {
     Eigen::VectorXd members = Eigen::VectorXd::Ones(a.rows()).transpose() * p;
     EXPECT_GT(members.minCoeff(), 0.5) << "level " << l;
     for (std::size_t i = 0; i < agg.size(); ++i) {
-      const bool coupled = mg.matrix(l).row_ptr[i + 1] - mg.matrix(l).row_ptr[i] > 1;
+      const bool coupled = row_ptr[i + 1] - row_ptr[i] > 1;
       EXPECT_EQ(agg[i] >= 0, coupled) << "level " << l << " row " << i;
     }
   }
@@ -143,8 +169,10 @@ TEST(Multigrid, CoarseOperatorsAreGalerkinProducts) {
 // (checked by a Cholesky factorisation of the dense M^-1, column by column
 // from unit vectors), with 3 and more levels, V- and W-cycles and both
 // coarsest solvers.
-TEST(Multigrid, VcycleIsSymmetricPositiveDefinite) {
+TEST_P(Multigrid, VcycleIsSymmetricPositiveDefinite) {
+  const exec::Backend be = backend();
   Tank<2> t = small_2d();
+  const TankOn on(be, t);
   const std::size_t n = t.rows();
   for (const std::size_t dense_limit : {std::size_t(2048), std::size_t(0)}) {
     for (const int sweeps : {1, 2}) {
@@ -153,12 +181,12 @@ TEST(Multigrid, VcycleIsSymmetricPositiveDefinite) {
       o.dense_limit = dense_limit;
       o.sweeps = sweeps;
       o.coarse_cycles = sweeps;  // V-cycle once, W-cycle once
-      ppe::MultigridPreconditioner mg(kHost, o);
-      ASSERT_TRUE(mg.setup(t.a(), t.coords.cview(), t.dims));
+      ppe::MultigridPreconditioner mg(be, o);
+      ASSERT_TRUE(mg.setup(on.a(), on.coords.cview(), t.dims));
       ASSERT_GE(mg.levels().size(), 3u);
       for (unsigned seed = 1; seed <= 3; ++seed) {
         const std::vector<double> x = random_vector(n, seed), y = random_vector(n, 100 + seed);
-        const std::vector<double> mx = apply_cycle(mg, x), my = apply_cycle(mg, y);
+        const std::vector<double> mx = apply_cycle(be, mg, x), my = apply_cycle(be, mg, y);
         const double a = dot(mx, y), b = dot(x, my);
         EXPECT_LT(std::fabs(a - b), 1e-12 * std::sqrt(dot(mx, mx) * dot(y, y)))
             << "sweeps " << sweeps << " dense_limit " << dense_limit;
@@ -168,7 +196,7 @@ TEST(Multigrid, VcycleIsSymmetricPositiveDefinite) {
       std::vector<double> e(n, 0.0);
       for (std::size_t j = 0; j < n; ++j) {
         e[j] = 1;
-        const std::vector<double> col = apply_cycle(mg, e);
+        const std::vector<double> col = apply_cycle(be, mg, e);
         e[j] = 0;
         for (std::size_t i = 0; i < n; ++i) m(static_cast<int>(i), static_cast<int>(j)) = col[i];
       }
@@ -181,9 +209,10 @@ TEST(Multigrid, VcycleIsSymmetricPositiveDefinite) {
 
 // Multigrid-PCG, Jacobi-PCG and Eigen's CG solve to ||r|| <= 1e-12 ||b||; as
 // in test_ppe, the condition number of the PPE (~1e4 on these tanks) bounds
-// the difference of the solutions by ~1e-8 of their size.
+// the difference of the solutions by ~1e-8 of their size, on either
+// backend (their round-off is far below that).
 template <int D>
-void expect_same_solution(Tank<D>& t) {
+void expect_same_solution(exec::Backend be, Tank<D>& t) {
   const std::size_t n = t.rows();
   const Eigen::SparseMatrix<double> a = to_eigen(t.a());
   Eigen::VectorXd b(static_cast<int>(n));
@@ -195,17 +224,21 @@ void expect_same_solution(Tank<D>& t) {
   const Eigen::VectorXd ref = cg.solve(b);
   ASSERT_EQ(cg.info(), Eigen::Success);
 
-  ppe::MultigridPreconditioner mg(kHost);
-  ASSERT_TRUE(mg.setup(t.a(), t.coords.cview(), t.dims));
-  ppe::PcgSolver pcg(kHost);
-  exec::Buffer<Real> x_mg(kHost, n), x_jacobi(kHost, n);
-  x_mg.fill_zero();
-  x_jacobi.fill_zero();
-  const auto r_mg = pcg.solve(t.a(), t.sys.rhs(), x_mg.view(), mg, 1e-12, 5000);
-  ppe::JacobiPreconditioner jacobi{t.sys.inv_diag()};
-  const auto r_j = pcg.solve(t.a(), t.sys.rhs(), x_jacobi.view(), jacobi, 1e-12, 5000);
+  const TankOn on(be, t);
+  ppe::MultigridPreconditioner mg(be);
+  ASSERT_TRUE(mg.setup(on.a(), on.coords.cview(), t.dims));
+  ppe::PcgSolver pcg(be);
+  exec::Buffer<Real> x_mg_b(be, n), x_jacobi_b(be, n);
+  x_mg_b.fill_zero();
+  x_jacobi_b.fill_zero();
+  const auto r_mg = pcg.solve(on.a(), on.rhs.cview(), x_mg_b.view(), mg, 1e-12, 5000);
+  ppe::JacobiPreconditioner jacobi{on.inv_diag.cview()};
+  const auto r_j = pcg.solve(on.a(), on.rhs.cview(), x_jacobi_b.view(), jacobi, 1e-12, 5000);
   ASSERT_TRUE(r_mg.converged);
   ASSERT_TRUE(r_j.converged);
+  exec::Buffer<Real> x_mg(kHost), x_jacobi(kHost);
+  exec::deep_copy(x_mg, x_mg_b);
+  exec::deep_copy(x_jacobi, x_jacobi_b);
   double err_ref = 0, err_jacobi = 0, scale = 0;
   Eigen::VectorXd xe(static_cast<int>(n));
   for (std::size_t i = 0; i < n; ++i) {
@@ -220,25 +253,25 @@ void expect_same_solution(Tank<D>& t) {
   EXPECT_LT((a * xe - b).norm(), 1e-10 * b.norm());  // the true residual, not the recurrence
 }
 
-TEST(Multigrid, PcgMatchesJacobiPcgAndEigen2d) {
+TEST_P(Multigrid, PcgMatchesJacobiPcgAndEigen2d) {
   Tank<2> t = small_2d();
-  expect_same_solution(t);
+  expect_same_solution(backend(), t);
 }
 
-TEST(Multigrid, PcgMatchesJacobiPcgAndEigen3d) {
+TEST_P(Multigrid, PcgMatchesJacobiPcgAndEigen3d) {
   Tank<3> t = small_3d();
-  expect_same_solution(t);
+  expect_same_solution(backend(), t);
 }
 
 // A search radius above the Laplacian's: the aggregation cells are rescaled
 // to the Laplacian radius (not left at the coarser search cells), and the
 // adjacency contract still holds.
-TEST(Multigrid, SearchGridRescaledToTheLaplacianRadius) {
+TEST_P(Multigrid, SearchGridRescaledToTheLaplacianRadius) {
   Tank<3> t({0.1, 0.08, 0.06}, {0.12, 0.12, 0.06}, 0.01, 1.6);
   const CellGrid<3> g = ppe::aggregation_grid(t.nb.grid(), t.c.re_max * 1.6, t.c.re_laplacian);
   EXPECT_GE(g.h, t.c.re_laplacian);
   EXPECT_LT(g.h, 1.01 * t.nb.grid().h / 1.6);
-  expect_same_solution(t);
+  expect_same_solution(backend(), t);
 }
 
 // Jacobi-PCG needs at least this many times the multigrid-PCG iterations on
@@ -246,19 +279,21 @@ TEST(Multigrid, SearchGridRescaledToTheLaplacianRadius) {
 // the plain V-cycle without scaling gives 26 (5.4x) and fails.
 constexpr int kIterationFactor = 6;
 
-TEST(Multigrid, FarFewerIterationsThanJacobiOnMidSize3dTank) {
+TEST_P(Multigrid, FarFewerIterationsThanJacobiOnMidSize3dTank) {
+  const exec::Backend be = backend();
   Tank<3> t = mid_3d();
+  const TankOn on(be, t);
   const std::size_t n = t.rows();
-  ppe::MultigridPreconditioner mg(kHost);
-  ASSERT_TRUE(mg.setup(t.a(), t.coords.cview(), t.dims));
+  ppe::MultigridPreconditioner mg(be);
+  ASSERT_TRUE(mg.setup(on.a(), on.coords.cview(), t.dims));
   EXPECT_GE(mg.levels().size(), 3u);
-  ppe::PcgSolver pcg(kHost);
-  exec::Buffer<Real> x(kHost, n);
+  ppe::PcgSolver pcg(be);
+  exec::Buffer<Real> x(be, n);
   x.fill_zero();
-  const auto r_mg = pcg.solve(t.a(), t.sys.rhs(), x.view(), mg, 1e-8, 5000);
+  const auto r_mg = pcg.solve(on.a(), on.rhs.cview(), x.view(), mg, 1e-8, 5000);
   x.fill_zero();
-  ppe::JacobiPreconditioner jacobi{t.sys.inv_diag()};
-  const auto r_j = pcg.solve(t.a(), t.sys.rhs(), x.view(), jacobi, 1e-8, 5000);
+  ppe::JacobiPreconditioner jacobi{on.inv_diag.cview()};
+  const auto r_j = pcg.solve(on.a(), on.rhs.cview(), x.view(), jacobi, 1e-8, 5000);
   ASSERT_TRUE(r_mg.converged);
   ASSERT_TRUE(r_j.converged);
   RecordProperty("jacobi_iterations", r_j.iterations);
@@ -267,17 +302,20 @@ TEST(Multigrid, FarFewerIterationsThanJacobiOnMidSize3dTank) {
       << "multigrid " << r_mg.iterations << ", Jacobi " << r_j.iterations;
 }
 
-TEST(Multigrid, RepeatedSolvesAreBitIdentical) {
+// On CUDA too: exec's reductions use a fixed grid and no atomics.
+TEST_P(Multigrid, RepeatedSolvesAreBitIdentical) {
+  const exec::Backend be = backend();
   Tank<3> t = small_3d();
+  const TankOn on(be, t);
   const std::size_t n = t.rows();
   std::vector<Real> first;
   for (int run = 0; run < 2; ++run) {
-    ppe::MultigridPreconditioner mg(kHost);
-    ASSERT_TRUE(mg.setup(t.a(), t.coords.cview(), t.dims));
-    ppe::PcgSolver pcg(kHost);
-    exec::Buffer<Real> x(kHost, n);
+    ppe::MultigridPreconditioner mg(be);
+    ASSERT_TRUE(mg.setup(on.a(), on.coords.cview(), t.dims));
+    ppe::PcgSolver pcg(be);
+    exec::Buffer<Real> x(be, n);
     x.fill_zero();
-    ASSERT_TRUE(pcg.solve(t.a(), t.sys.rhs(), x.view(), mg, 1e-10, 5000).converged);
+    ASSERT_TRUE(pcg.solve(on.a(), on.rhs.cview(), x.view(), mg, 1e-10, 5000).converged);
     const std::vector<Real> v = exec::to_host_vector(x);
     if (run == 0)
       first = v;
@@ -286,24 +324,26 @@ TEST(Multigrid, RepeatedSolvesAreBitIdentical) {
   }
 }
 
-TEST(Multigrid, RefusesCellsThatBreakTheAdjacencyContract) {
+TEST_P(Multigrid, RefusesCellsThatBreakTheAdjacencyContract) {
+  const exec::Backend be = backend();
   Tank<2> t = small_2d();
+  const TankOn on(be, t);
   // Every row in its own cell along x, far apart: coupled rows are no
   // longer in adjacent cells.
   std::vector<ppe::CellCoord> far(t.rows());
   for (std::size_t i = 0; i < far.size(); ++i)
     far[i] = ppe::CellCoord{{3 * static_cast<int>(i), 0, 0}};
-  exec::Buffer<ppe::CellCoord> coords(kHost);
+  exec::Buffer<ppe::CellCoord> coords(be);
   exec::assign_from_host(coords, far);
   const int dims[3] = {3 * static_cast<int>(far.size()), 1, 1};
-  ppe::MultigridPreconditioner mg(kHost);
-  EXPECT_FALSE(mg.setup(t.a(), coords.cview(), dims));
+  ppe::MultigridPreconditioner mg(be);
+  EXPECT_FALSE(mg.setup(on.a(), coords.cview(), dims));
   EXPECT_FALSE(mg.ready());
 }
 
 // The solver with ppe.preconditioner = multigrid: the same steps as with
-// Jacobi, to the PPE tolerance.
-TEST(Multigrid, SolverStepsMatchJacobi) {
+// Jacobi, to the PPE tolerance; the whole step on the backend under test.
+TEST_P(Multigrid, SolverStepsMatchJacobi) {
   SolverParams s;
   s.dimension = 2;
   s.particle_spacing = 0.01;
@@ -311,8 +351,10 @@ TEST(Multigrid, SolverStepsMatchJacobi) {
   std::vector<std::vector<Real>> pressure;
   for (const Preconditioner pc : {Preconditioner::jacobi, Preconditioner::multigrid}) {
     s.preconditioner = pc;
-    ParticleSet<2> p = build_particles<2>(g, s);
-    Solver<2> solver(s, p, 0.0, 0);
+    const ParticleSet<2> built = build_particles<2>(g, s);
+    ParticleSet<2> on(backend());
+    on.copy_from(built);
+    Solver<2> solver(s, on, 0.0, 0);
     solver.initialize(true);
     for (int k = 0; k < 5; ++k) {
       const StepReport r = solver.step();
@@ -320,6 +362,8 @@ TEST(Multigrid, SolverStepsMatchJacobi) {
       ASSERT_GT(r.ppe_iterations, 0);
     }
     // Back to the original particle order, by id.
+    ParticleSet<2> p(kHost);
+    p.copy_from(on);
     std::vector<Real> by_id(p.size());
     for (std::size_t i = 0; i < p.size(); ++i)
       by_id[static_cast<std::size_t>(p.id.data()[i])] = p.pressure.data()[i];
@@ -336,6 +380,8 @@ TEST(Multigrid, SolverStepsMatchJacobi) {
   // feeding back into the next matrix: differences of order 1e-6 at most.
   EXPECT_LT(err, 1e-5 * scale);
 }
+
+INSTANTIATE_TEST_SUITE_P(Backends, Multigrid, test::all_backends(), test::backend_name);
 
 }  // namespace
 }  // namespace mps

@@ -1,12 +1,18 @@
-// The PPE: assembled matrix properties and PCG against Eigen's ConjugateGradient.
+// The PPE: assembled matrix properties and PCG against Eigen's ConjugateGradient,
+// on every backend the build has (tests/support/backends.hpp). The tank is
+// built on the host; the matrix is assembled and solved on the backend under
+// test from copies of the host data, and the results are read back.
 #include <gtest/gtest.h>
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 
+#include "../support/backends.hpp"
+#include "../support/on_backend.hpp"
 #include "../support/ppe_tank.hpp"
 #include "mps/neighbor/neighbor_search.hpp"
 #include "mps/operators/operators.hpp"
@@ -17,24 +23,54 @@
 namespace mps {
 namespace {
 
+Eigen::SparseMatrix<double> eigen_matrix(const ppe::CsrView& view) {
+  const test::HostCsr m(view);
+  std::vector<Eigen::Triplet<double>> t;
+  for (std::size_t i = 0; i < m.rows; ++i)
+    for (Offset k = m.row_ptr[i]; k < m.row_ptr[i + 1]; ++k)
+      t.emplace_back(static_cast<int>(i), m.col[k], m.val[k]);
+  Eigen::SparseMatrix<double> a(static_cast<int>(m.rows), static_cast<int>(m.rows));
+  a.setFromTriplets(t.begin(), t.end());
+  return a;
+}
+
 struct Fixture : test::PpeTank {
   explicit Fixture(SourceTerm st) : PpeTank(st) {}
 
   Eigen::SparseMatrix<double> eigen_matrix() const {
-    const auto& m = sys.matrix();
-    std::vector<Eigen::Triplet<double>> t;
-    for (std::size_t i = 0; i < m.rows; ++i)
-      for (Offset k = m.row_ptr.data()[i]; k < m.row_ptr.data()[i + 1]; ++k)
-        t.emplace_back(static_cast<int>(i), m.col.data()[k], m.val.data()[k]);
-    Eigen::SparseMatrix<double> a(static_cast<int>(m.rows), static_cast<int>(m.rows));
-    a.setFromTriplets(t.begin(), t.end());
-    return a;
+    return mps::eigen_matrix(sys.matrix().view());
   }
 };
 
-TEST(Ppe, MatrixIsSymmetricWithIdentityDirichletRows) {
+/// The host tank's PPE assembled again on backend b, from copies of its
+/// particles (n*, history, surface flags) and neighbour list.
+struct AssembledOn {
+  ParticleSet<2> p;
+  test::NeighborListOn nl;
+  ppe::PressureSystem<2> sys;
+  AssembledOn(exec::Backend b, Fixture& f) : p(b), nl(b, f.nb.list()), sys(b) {
+    p.copy_from(f.p);
+    sys.assemble(p.view(), nl.list(), f.s, f.c, f.dt);
+  }
+};
+
+/// The host tank's system (matrix, b, inverse diagonal) copied into backend b.
+struct SystemOn {
+  test::CsrOn a;
+  exec::Buffer<Real> rhs, inv_diag;
+  SystemOn(exec::Backend b, const Fixture& f) : a(b, f.sys.matrix().view()), rhs(b), inv_diag(b) {
+    test::copy_view(rhs, f.sys.rhs());
+    test::copy_view(inv_diag, f.sys.inv_diag());
+  }
+};
+
+class Ppe : public test::BackendTest {};
+
+TEST_P(Ppe, MatrixIsSymmetricWithIdentityDirichletRows) {
   Fixture f(SourceTerm::kondo_koshizuka2011);
-  const auto a = f.eigen_matrix();
+  const AssembledOn on(backend(), f);
+  const auto a = eigen_matrix(on.sys.matrix().view());
+  const std::vector<Real> rhs = test::host_copy(on.sys.rhs());
   const Eigen::SparseMatrix<double> diff = a - Eigen::SparseMatrix<double>(a.transpose());
   EXPECT_LT(diff.norm(), 1e-12 * a.norm());
   int dirichlet = 0, unknown = 0;
@@ -43,7 +79,7 @@ TEST(Ppe, MatrixIsSymmetricWithIdentityDirichletRows) {
     if (fixed) {
       EXPECT_EQ(a.col(static_cast<int>(i)).nonZeros(), 1);
       EXPECT_EQ(a.coeff(static_cast<int>(i), static_cast<int>(i)), 1.0);
-      EXPECT_EQ(f.sys.rhs()[i], 0.0);
+      EXPECT_EQ(rhs[i], 0.0);
       ++dirichlet;
     } else {
       // weakly diagonally dominant, strictly by the compressibility term
@@ -59,7 +95,47 @@ TEST(Ppe, MatrixIsSymmetricWithIdentityDirichletRows) {
   EXPECT_GT(unknown, 300);
 }
 
-TEST(Ppe, PcgMatchesEigenConjugateGradient) {
+// The same rows as the host's assembly: the same structure exactly, and on
+// the host the same bits. On CUDA nvcc contracts r^2 = x^2 + y^2 into fused
+// multiply-adds, which moves r^2 by an ulp or two, so each w_ij = re/r - 1
+// by a few eps re/r; with r >= l0 / 4 (re/r <= 12.4) and 30 pairs in the
+// diagonal, that stays below 4 * 12.4 * 30 eps = 1500 eps < 4e-13 of A_ii.
+// b takes n*, n^k, n^{k-1} from the host, and only its few operations round
+// differently: 16 eps of the scale 1 / dt^2.
+TEST_P(Ppe, AssemblyMatchesTheHost) {
+  Fixture f(SourceTerm::kondo_koshizuka2011);
+  const AssembledOn on(backend(), f);
+  const test::HostCsr want(f.sys.matrix().view()), got(on.sys.matrix().view());
+  const std::vector<Real> b_want = test::host_copy(f.sys.rhs()),
+                          b_got = test::host_copy(on.sys.rhs());
+  const std::vector<Real> d_want = test::host_copy(f.sys.inv_diag()),
+                          d_got = test::host_copy(on.sys.inv_diag());
+  ASSERT_EQ(got.rows, want.rows);
+  ASSERT_EQ(got.row_ptr, want.row_ptr);
+  ASSERT_EQ(got.col, want.col);
+  const bool host = backend() == exec::Backend::host;
+  const double eps = std::numeric_limits<Real>::epsilon();
+  for (std::size_t i = 0; i < want.rows; ++i) {
+    const double diag = std::fabs(want.val[static_cast<std::size_t>(want.row_ptr[i])]);
+    for (Offset k = want.row_ptr[i]; k < want.row_ptr[i + 1]; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      if (host)
+        ASSERT_EQ(got.val[kk], want.val[kk]) << "row " << i;
+      else
+        ASSERT_NEAR(got.val[kk], want.val[kk], 4e-13 * diag) << "row " << i;
+    }
+    if (host) {
+      ASSERT_EQ(b_got[i], b_want[i]) << "row " << i;
+      ASSERT_EQ(d_got[i], d_want[i]) << "row " << i;
+    } else {
+      ASSERT_NEAR(b_got[i], b_want[i], 16 * eps / (f.dt * f.dt)) << "row " << i;
+      ASSERT_NEAR(d_got[i], d_want[i], 4e-13 * std::fabs(d_want[i])) << "row " << i;
+    }
+  }
+}
+
+TEST_P(Ppe, PcgMatchesEigenConjugateGradient) {
+  const exec::Backend be = backend();
   for (SourceTerm st : {SourceTerm::standard, SourceTerm::kondo_koshizuka2011}) {
     Fixture f(st);
     const auto a = f.eigen_matrix();
@@ -73,60 +149,69 @@ TEST(Ppe, PcgMatchesEigenConjugateGradient) {
     const Eigen::VectorXd ref = cg.solve(b);
     ASSERT_EQ(cg.info(), Eigen::Success);
 
-    exec::Buffer<Real> x(exec::Backend::host, n);
+    const SystemOn on(be, f);
+    exec::Buffer<Real> x(be, n);
     x.fill_zero();
-    ppe::PcgSolver pcg(exec::Backend::host);
-    ppe::JacobiPreconditioner jacobi{f.sys.inv_diag()};
+    ppe::PcgSolver pcg(be);
+    ppe::JacobiPreconditioner jacobi{on.inv_diag.cview()};
     ppe::NoPreconditioner none;
     for (const bool with_jacobi : {true, false}) {
       x.fill_zero();
-      const auto r =
-          with_jacobi ? pcg.solve(f.sys.matrix().view(), f.sys.rhs(), x.view(), jacobi, 1e-12, 5000)
-                      : pcg.solve(f.sys.matrix().view(), f.sys.rhs(), x.view(), none, 1e-12, 5000);
+      const auto r = with_jacobi
+                         ? pcg.solve(on.a.view(), on.rhs.cview(), x.view(), jacobi, 1e-12, 5000)
+                         : pcg.solve(on.a.view(), on.rhs.cview(), x.view(), none, 1e-12, 5000);
       EXPECT_TRUE(r.converged);
       EXPECT_LE(r.relative_residual, 1e-12);
+      const std::vector<Real> xh = exec::to_host_vector(x);
       double err = 0, scale = 0;
       for (std::size_t i = 0; i < n; ++i) {
-        err = std::fmax(err, std::fabs(x.data()[i] - ref[static_cast<int>(i)]));
+        err = std::fmax(err, std::fabs(xh[i] - ref[static_cast<int>(i)]));
         scale = std::fmax(scale, std::fabs(ref[static_cast<int>(i)]));
       }
       // Both solve to ||r|| <= 1e-12 ||b||; the condition number of this
-      // matrix (~1e4) bounds the difference of the solutions by ~1e-8.
+      // matrix (~1e4) bounds the difference of the solutions by ~1e-8, on
+      // either backend (their round-off is far below that).
       EXPECT_LT(err, 1e-7 * scale);
       // true residual of our solution
       Eigen::VectorXd xe(static_cast<int>(n));
-      for (std::size_t i = 0; i < n; ++i) xe[static_cast<int>(i)] = x.data()[i];
+      for (std::size_t i = 0; i < n; ++i) xe[static_cast<int>(i)] = xh[i];
       EXPECT_LT((a * xe - b).norm(), 1e-10 * b.norm());
     }
   }
 }
 
-TEST(Ppe, WarmStartFromTheSolutionNeedsNoIteration) {
+TEST_P(Ppe, WarmStartFromTheSolutionNeedsNoIteration) {
+  const exec::Backend be = backend();
   Fixture f(SourceTerm::standard);
   const std::size_t n = f.p.size();
-  exec::Buffer<Real> x(exec::Backend::host, n);
+  const SystemOn on(be, f);
+  exec::Buffer<Real> x(be, n);
   x.fill_zero();
-  ppe::PcgSolver pcg(exec::Backend::host);
-  ppe::JacobiPreconditioner jacobi{f.sys.inv_diag()};
-  const auto first = pcg.solve(f.sys.matrix().view(), f.sys.rhs(), x.view(), jacobi, 1e-9, 5000);
+  ppe::PcgSolver pcg(be);
+  ppe::JacobiPreconditioner jacobi{on.inv_diag.cview()};
+  const auto first = pcg.solve(on.a.view(), on.rhs.cview(), x.view(), jacobi, 1e-9, 5000);
   ASSERT_TRUE(first.converged);
   EXPECT_GT(first.iterations, 10);
-  const auto again = pcg.solve(f.sys.matrix().view(), f.sys.rhs(), x.view(), jacobi, 1e-9, 5000);
+  const auto again = pcg.solve(on.a.view(), on.rhs.cview(), x.view(), jacobi, 1e-9, 5000);
   EXPECT_TRUE(again.converged);
   EXPECT_LE(again.iterations, 1);
 }
 
-TEST(Ppe, ReportsFailureWhenIterationsRunOut) {
+TEST_P(Ppe, ReportsFailureWhenIterationsRunOut) {
+  const exec::Backend be = backend();
   Fixture f(SourceTerm::standard);
-  exec::Buffer<Real> x(exec::Backend::host, f.p.size());
+  const SystemOn on(be, f);
+  exec::Buffer<Real> x(be, f.p.size());
   x.fill_zero();
-  ppe::PcgSolver pcg(exec::Backend::host);
-  ppe::JacobiPreconditioner jacobi{f.sys.inv_diag()};
-  const auto r = pcg.solve(f.sys.matrix().view(), f.sys.rhs(), x.view(), jacobi, 1e-12, 3);
+  ppe::PcgSolver pcg(be);
+  ppe::JacobiPreconditioner jacobi{on.inv_diag.cview()};
+  const auto r = pcg.solve(on.a.view(), on.rhs.cview(), x.view(), jacobi, 1e-12, 3);
   EXPECT_FALSE(r.converged);
   EXPECT_EQ(r.iterations, 3);
   EXPECT_GT(r.relative_residual, 1e-12);
 }
+
+INSTANTIATE_TEST_SUITE_P(Backends, Ppe, test::all_backends(), test::backend_name);
 
 }  // namespace
 }  // namespace mps
