@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 
+#include "../support/backends.hpp"
 #include "mps/core/particle_set.hpp"
 #include "mps/exec/buffer.hpp"
 #include "mps/exec/space.hpp"
@@ -14,10 +15,9 @@
 namespace mps {
 namespace {
 
+/// Host, and CUDA where built and a device exists (tests/support/backends.hpp).
 std::vector<exec::Backend> backends() {
-  std::vector<exec::Backend> b{exec::Backend::host};
-  if (exec::cuda_device_available()) b.push_back(exec::Backend::cuda);
-  return b;
+  return test::usable_backends();
 }
 
 /// Host particle set with the given positions; every other field is a
