@@ -1,0 +1,102 @@
+#!/usr/bin/python3
+"""Step-to-step pressure noise of a run written with a frame every step.
+
+    /usr/bin/python3 python/pressure_noise.py OUTPUT_DIR --height H [--density RHO]
+        [--from T0] [--to T1] [--corner X Y] [--json FILE]
+
+For each frame (particles matched by id between frames):
+  clamped   share of fluid particles off the free surface with p == 0
+            (the PPE's solution clamped at zero, not a Dirichlet particle)
+  noise     rms over interior fluid particles of p^{k+1} - 2 p^k + p^{k-1},
+            relative to rho g H (H the initial column height)
+and for the run:
+  corner    rms of the second difference of the mean fluid pressure in the
+            bottom corner box [0, X] x [0, Y] (x of the far wall side
+            excluded), over its mean: the figure docs/validation.md compares
+            with MPS-Basic.
+  collapsed frames with more than half of the interior fluid at p == 0.
+"""
+import argparse
+import json
+import sys
+
+import numpy as np
+
+import mps_post
+
+
+def load(directory, t0, t1):
+    out = []
+    for t, path in mps_post.frames(directory):
+        if t < t0 or t > t1:
+            continue
+        f = mps_post.read_frame(path)
+        order = np.argsort(f["id"].ravel())
+        out.append((t, {k: np.asarray(v)[order] for k, v in f.items()}))
+    return out
+
+
+def measure(frames, rho, g, height, corner):
+    scale = rho * g * height
+    clamped, noise, corner_p, times, collapsed = [], [], [], [], 0
+    for k, (t, f) in enumerate(frames):
+        fluid = f["kind"].ravel() == mps_post.FLUID
+        interior = fluid & (f["free_surface"].ravel() == 0)
+        p = f["pressure"].ravel()
+        share = float(np.mean(p[interior] == 0)) if interior.any() else 0.0
+        clamped.append(share)
+        collapsed += share > 0.5
+        times.append(t)
+        x, y = f["points"][:, 0], f["points"][:, 1]
+        box = fluid & (x <= corner[0]) & (y <= corner[1])
+        corner_p.append(float(p[box].mean()) if box.any() else 0.0)
+        if 0 < k < len(frames) - 1:
+            prev, nxt = frames[k - 1][1], frames[k + 1][1]
+            if len(prev["id"]) == len(f["id"]) == len(nxt["id"]) and \
+                    np.array_equal(prev["id"], f["id"]) and np.array_equal(nxt["id"], f["id"]):
+                inner3 = interior & (prev["free_surface"].ravel() == 0) & \
+                    (nxt["free_surface"].ravel() == 0)
+                d2 = nxt["pressure"].ravel() - 2 * p + prev["pressure"].ravel()
+                if inner3.any():
+                    noise.append(float(np.sqrt(np.mean(d2[inner3] ** 2))) / scale)
+    c = np.array(corner_p)
+    corner_noise = float(np.sqrt(np.mean(np.diff(c, 2) ** 2)) / np.mean(c)) \
+        if len(c) > 2 and np.mean(c) > 0 else float("nan")
+    return {
+        "frames": len(frames),
+        "t_first": times[0] if times else None,
+        "t_last": times[-1] if times else None,
+        "clamped_mean": float(np.mean(clamped)) if clamped else float("nan"),
+        "clamped_max": float(np.max(clamped)) if clamped else float("nan"),
+        "collapsed_frames": int(collapsed),
+        "noise_rms": float(np.sqrt(np.mean(np.square(noise)))) if noise else float("nan"),
+        "corner_noise": corner_noise,
+    }
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("directory")
+    ap.add_argument("--height", type=float, required=True, help="initial column height H (m)")
+    ap.add_argument("--density", type=float, default=998.2)
+    ap.add_argument("--gravity", type=float, default=9.81)
+    ap.add_argument("--from", dest="t0", type=float, default=0.0)
+    ap.add_argument("--to", dest="t1", type=float, default=1e30)
+    ap.add_argument("--corner", type=float, nargs=2, default=None,
+                    help="bottom-corner box X Y (m); default H/4 x H/4")
+    ap.add_argument("--json")
+    a = ap.parse_args()
+    corner = a.corner or (a.height / 4, a.height / 4)
+    frames = load(a.directory, a.t0, a.t1)
+    if len(frames) < 3:
+        sys.exit(f"pressure_noise.py: {a.directory}: fewer than 3 frames in [{a.t0}, {a.t1}]")
+    r = measure(frames, a.density, a.gravity, a.height, corner)
+    for k, v in r.items():
+        print(f"{k:18s} {v}")
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump(r, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()
