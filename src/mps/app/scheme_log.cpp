@@ -33,12 +33,24 @@ void log_lattice_shear_moduli(spdlog::logger& log, int dim, const SolverParams& 
         moduli);
 }
 
+const char* source_term_name(SourceTerm t) {
+  switch (t) {
+    case SourceTerm::standard:
+      return "standard";
+    case SourceTerm::kondo_koshizuka2011:
+      return "kondo_koshizuka2011";
+    case SourceTerm::tanaka_masunaga2010:
+      return "tanaka_masunaga2010";
+  }
+  return "?";
+}
+
 }  // namespace
 
 void log_scheme(spdlog::logger& log, const Case& c, int dim, const SchemeConstants& k,
                 bool speed_limit_is_automatic) {
   log.info("scheme: source term {}, gradient {}, surface tension {}",
-           c.solver.source_term == SourceTerm::standard ? "standard" : "kondo_koshizuka2011",
+           source_term_name(c.solver.source_term),
            c.solver.gradient == Gradient::standard ? "standard" : "iribe_nakaza2011",
            c.solver.surface_tension_model == SurfaceTensionModel::none ? "none" : "kondo2007");
   log.info("lattice: n0(pnd) = {:.6f}, n0(laplacian) = {:.6f}, lambda = {:.6f} l0^2", k.n0_pnd,

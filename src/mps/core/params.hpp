@@ -9,8 +9,9 @@ namespace mps {
 
 /// PPE source terms, named after their papers.
 enum class SourceTerm {
-  standard,            ///< Koshizuka & Oka 1996, with relaxation and compressibility
-  kondo_koshizuka2011  ///< Kondo & Koshizuka, IJNMF 65 (2011) 638, eq. (4) of the paper
+  standard,             ///< Koshizuka & Oka 1996, with relaxation and compressibility
+  kondo_koshizuka2011,  ///< Kondo & Koshizuka, IJNMF 65 (2011) 638, eq. (4) of the paper
+  tanaka_masunaga2010   ///< Tanaka & Masunaga, JCP 229 (2010) 4279: velocity divergence + PND
 };
 
 /// Pressure-gradient models.
@@ -61,6 +62,7 @@ struct SolverParams {
   Real compressibility = 0.45e-9;  ///< alpha_c (1/Pa), added to the PPE diagonal
   Real kk_beta = 0.8;              ///< beta of kondo_koshizuka2011 (docs/validation.md study)
   Real kk_gamma = 0.2;             ///< gamma of kondo_koshizuka2011 (docs/validation.md study)
+  Real tm_gamma = 0.01;            ///< gamma of the PND term of tanaka_masunaga2010
   Real re_pnd = 2.1;               ///< radii as multiples of l0
   Real re_gradient = 2.1;
   Real re_laplacian = 3.1;

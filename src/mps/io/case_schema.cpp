@@ -92,8 +92,10 @@ std::vector<P> scheme_params() {
       choice<Case, SourceTerm>(
           "scheme.source_term", MPS_FIELD(solver.source_term),
           {{"standard", SourceTerm::standard},
-           {"kondo_koshizuka2011", SourceTerm::kondo_koshizuka2011}},
-          "PPE source term: PND deviation (Koshizuka & Oka 1996) or Kondo & Koshizuka 2011"),
+           {"kondo_koshizuka2011", SourceTerm::kondo_koshizuka2011},
+           {"tanaka_masunaga2010", SourceTerm::tanaka_masunaga2010}},
+          "PPE source term: PND deviation (Koshizuka & Oka 1996), Kondo & Koshizuka 2011, or "
+          "velocity divergence with a PND relaxation (Tanaka & Masunaga 2010)"),
       choice<Case, Gradient>(
           "scheme.gradient", MPS_FIELD(solver.gradient),
           {{"standard", Gradient::standard}, {"iribe_nakaza2011", Gradient::iribe_nakaza2011}},
@@ -123,6 +125,10 @@ std::vector<P> scheme_params() {
                  "gamma of the kondo_koshizuka2011 source term (alias: gamma)")
           .ge(0)
           .alias("gamma"),
+      real<Case>("scheme.tm_gamma", MPS_FIELD(solver.tm_gamma), "",
+                 "gamma of the PND term of the tanaka_masunaga2010 source term")
+          .ge(0)
+          .le(1),
       real<Case>("scheme.re_pnd", MPS_FIELD(solver.re_pnd), "l0",
                  "radius of the particle number density")
           .gt(1),

@@ -7,6 +7,14 @@
 //    Koshizuka-lab code): (0, 0, gamma_r);
 //  - kondo_koshizuka2011 (Kondo & Koshizuka, IJNMF 65 (2011) 638, eq. 4):
 //    (1 - beta, beta - gamma, gamma). beta = gamma = 1 is eq. 3 unrelaxed.
+// A third strategy takes the velocity divergence as its main term:
+//  - tanaka_masunaga2010 (Tanaka & Masunaga, J. Comput. Phys. 229 (2010)
+//    4279, the "mixed" source term):
+//      b_i = -<div u*>_i / dt + gamma (n^k - n0) / (dt^2 n0).
+//    The divergence term asks for the velocity field to be solenoidal and
+//    does not see the PND noise of a disordered arrangement; the PND term
+//    with a small gamma only keeps the density from drifting. A PND-only
+//    source puts that noise, divided by dt^2, into the pressure.
 #include "mps/exec/config.hpp"
 
 namespace mps::kernels {
@@ -30,6 +38,11 @@ MPS_HD inline Real source_term(const SourceTermCoefficients& c, Real n_star, Rea
   const Real x = c.c_acc * (n_star - Real(2) * n_k + n_km1) + c.c_vel * (n_k - n_km1) +
                  c.c_disp * (n_star - n0);
   return x / (dt * dt * n0);
+}
+
+MPS_HD inline Real tanaka_masunaga2010_source(Real divergence, Real n_k, Real n0, Real dt,
+                                              Real gamma) {
+  return -divergence / dt + gamma * (n_k - n0) / (dt * dt * n0);
 }
 
 }  // namespace mps::kernels

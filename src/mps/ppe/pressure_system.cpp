@@ -4,6 +4,7 @@
 
 #include "mps/exec/algorithms.hpp"
 #include "mps/exec/parallel.hpp"
+#include "mps/kernels/divergence.hpp"
 #include "mps/kernels/ppe_coefficients.hpp"
 #include "mps/kernels/source_term.hpp"
 #include "mps/neighbor/neighbor_loop.hpp"
@@ -43,6 +44,11 @@ void PressureSystem<D>::assemble(ParticleView<D> p, NeighborList nl, const Solve
   const Real coef = c.laplacian_coefficient / s.density;
   const Real compress = s.compressibility / (dt * dt);
   const Real n0 = c.n0_pnd;
+  const bool divergence_source = s.source_term == SourceTerm::tanaka_masunaga2010;
+  const Real tm_gamma = s.tm_gamma;
+  const Real re_div = c.re_gradient;
+  const Real re_div2 = re_div * re_div;
+  const Real n0_div = c.n0_gradient;
   const kernels::SourceTermCoefficients src =
       s.source_term == SourceTerm::kondo_koshizuka2011
           ? kernels::kondo_koshizuka2011_source(s.kk_beta, s.kk_gamma)
@@ -63,7 +69,14 @@ void PressureSystem<D>::assemble(ParticleView<D> p, NeighborList nl, const Solve
         for_each_neighbor(p, nl, i, re2, NonDummyNeighbor{}, fill);
         val[start] = fill.diagonal;
         inv_diag[i] = Real(1) / fill.diagonal;
-        rhs[i] = kernels::source_term(src, p.pnd[i], p.pnd_k[i], p.pnd_km1[i], n0, dt);
+        if (divergence_source) {
+          kernels::DivergenceSum<D> div{re_div, p.vel, p.vel[i]};
+          for_each_neighbor(p, nl, i, re_div2, AnyNeighbor{}, div);
+          rhs[i] = kernels::tanaka_masunaga2010_source(div.divergence(n0_div), p.pnd_k[i], n0, dt,
+                                                       tm_gamma);
+        } else {
+          rhs[i] = kernels::source_term(src, p.pnd[i], p.pnd_k[i], p.pnd_km1[i], n0, dt);
+        }
       });
 }
 
