@@ -5,7 +5,7 @@ set(mps_mpi_env
   "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 
 add_executable(mps_mpi_tests test_distributed.cpp)
-target_link_libraries(mps_mpi_tests PRIVATE mps_dist mps_setup GTest::gtest)
+target_link_libraries(mps_mpi_tests PRIVATE mps_distributed mps_setup GTest::gtest)
 foreach(np 1 2 4)
   add_test(NAME mps_mpi_tests.np${np}
     COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${np} ${MPIEXEC_PREFLAGS}

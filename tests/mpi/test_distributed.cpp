@@ -14,8 +14,8 @@
 
 #include "../support/ppe_tank.hpp"
 #include "../support/tank.hpp"
-#include "mps/dist/mpi_exchange.hpp"
-#include "mps/dist/petsc_solver.hpp"
+#include "mps/distributed/mpi_exchange.hpp"
+#include "mps/distributed/petsc_solver.hpp"
 #include "mps/neighbor/neighbor_search.hpp"
 #include "mps/operators/operators.hpp"
 #include "mps/ppe/pcg.hpp"
@@ -54,7 +54,7 @@ void check_orb_balance() {
   const std::vector<Vec<D>> all = random_points<D>(n, 7);
   std::vector<Vec<D>> share;
   for (std::size_t i = std::size_t(me); i < n; i += std::size_t(P)) share.push_back(all[i]);
-  dist::OrbDecomposition<D> orb;
+  distributed::OrbDecomposition<D> orb;
   orb.build(MPI_COMM_WORLD, share.data(), share.size());
   EXPECT_EQ(orb.cuts(), std::size_t(P - 1));
   std::vector<int> count(std::size_t(P), 0);
@@ -80,7 +80,7 @@ ParticleSet<2> tank_particles(SolverParams& s) {
   return build_particles<2>(test::water_in_tank({0.3, 0.2, 0}, {0.3, 0.3, 0}), s);
 }
 
-std::vector<std::int64_t> ids_on_root(dist::MpiExchange<2>& ex, const ParticleSet<2>& p,
+std::vector<std::int64_t> ids_on_root(distributed::MpiExchange<2>& ex, const ParticleSet<2>& p,
                                       std::size_t n) {
   ParticleSet<2> out(exec::Backend::host);
   ex.gather(p, n, out);
@@ -91,7 +91,7 @@ std::vector<std::int64_t> ids_on_root(dist::MpiExchange<2>& ex, const ParticleSe
 struct Spread {
   SolverParams s;
   ParticleSet<2> all = tank_particles(s);
-  dist::MpiExchange<2> ex;
+  distributed::MpiExchange<2> ex;
   ParticleSet<2> mine{exec::Backend::host};
   explicit Spread(double max_imbalance = 0.1) : ex(MPI_COMM_WORLD, max_imbalance) {
     ex.distribute(all, mine);
@@ -102,7 +102,7 @@ TEST(Exchange, GhostsHoldEveryNeighbourOfEveryOwnedParticle) {
   Spread t;
   const SolverParams& s = t.s;
   const ParticleSet<2>& all = t.all;
-  dist::MpiExchange<2>& ex = t.ex;
+  distributed::MpiExchange<2>& ex = t.ex;
   ParticleSet<2>& mine = t.mine;
   double owned = double(ex.owned());
   MPI_Allreduce(MPI_IN_PLACE, &owned, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
@@ -126,7 +126,7 @@ TEST(Exchange, GhostsHoldEveryNeighbourOfEveryOwnedParticle) {
 
 TEST(Exchange, RefreshCopiesTheOwnersValuesIntoTheGhosts) {
   Spread t;
-  dist::MpiExchange<2>& ex = t.ex;
+  distributed::MpiExchange<2>& ex = t.ex;
   ParticleSet<2>& mine = t.mine;
   ex.add_ghosts(mine, Real(3.1 * t.s.particle_spacing));
   const std::size_t n = mine.size(), own = ex.owned();
@@ -155,7 +155,7 @@ TEST(Exchange, RefreshCopiesTheOwnersValuesIntoTheGhosts) {
 TEST(Exchange, MigrationNeverLosesOrDuplicatesAParticle) {
   Spread t(1e-3);  // a tiny imbalance limit, so that the second move also rebalances
   const ParticleSet<2>& all = t.all;
-  dist::MpiExchange<2>& ex = t.ex;
+  distributed::MpiExchange<2>& ex = t.ex;
   ParticleSet<2>& mine = t.mine;
   for (int round = 0; round < 3; ++round) {
     // Deterministic moves of up to 5 l0 (round 1: everything piles up on the left).
@@ -185,7 +185,7 @@ TEST(Exchange, MigrationNeverLosesOrDuplicatesAParticle) {
 TEST(Exchange, GatherPutsEveryParticleOnRankZeroInIdOrder) {
   Spread t;
   const ParticleSet<2>& all = t.all;
-  dist::MpiExchange<2>& ex = t.ex;
+  distributed::MpiExchange<2>& ex = t.ex;
   ParticleSet<2>& mine = t.mine;
   ex.add_ghosts(mine, Real(0.031));
   ParticleSet<2> out(exec::Backend::host);
@@ -234,10 +234,10 @@ TEST(Petsc, SolvesTheSameSystemAsOurPcgOnAnyNumberOfRanks) {
   const exec::View<const Real> b{t.sys.rhs().data() + lo, hi - lo};
 
   int iterations[3] = {};
-  const char* options[3] = {dist::kDefaultPetscOptions, "-ksp_type cg -pc_type jacobi",
+  const char* options[3] = {distributed::kDefaultPetscOptions, "-ksp_type cg -pc_type jacobi",
                             "-ksp_type cg -pc_type gamg"};
   for (int k = 0; k < 3; ++k) {
-    dist::PetscSolver petsc(MPI_COMM_WORLD, options[k]);
+    distributed::PetscSolver petsc(MPI_COMM_WORLD, options[k]);
     exec::Buffer<Real> x(exec::Backend::host, hi - lo);
     x.fill_zero();
     const ppe::SolveResult r =
@@ -264,7 +264,7 @@ TEST(Petsc, SolvesTheSameSystemAsOurPcgOnAnyNumberOfRanks) {
 
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
-  const mps::dist::PetscSession session;
+  const mps::distributed::PetscSession session;
   if (mps::world_rank() != 0) {
     // One report: the other ranks print only their failures.
     auto& listeners = ::testing::UnitTest::GetInstance()->listeners();

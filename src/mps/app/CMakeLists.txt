@@ -2,6 +2,6 @@ add_library(mps_app STATIC run_command.cpp run_summary.cpp info_command.cpp prog
 find_package(PNG REQUIRED)
 target_link_libraries(mps_app PUBLIC mps_time mps_setup mps_io spdlog::spdlog PRIVATE PNG::PNG)
 if(MPS_ENABLE_MPI)
-  target_link_libraries(mps_app PUBLIC mps_dist)
+  target_link_libraries(mps_app PUBLIC mps_distributed)
 endif()
 target_compile_definitions(mps_app PRIVATE MPS_VERSION="${PROJECT_VERSION}")

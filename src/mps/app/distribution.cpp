@@ -8,8 +8,8 @@
 #include <mpi.h>
 #include <petscversion.h>
 
-#include "mps/dist/mpi_exchange.hpp"
-#include "mps/dist/petsc_solver.hpp"
+#include "mps/distributed/mpi_exchange.hpp"
+#include "mps/distributed/petsc_solver.hpp"
 #endif
 
 namespace mps::app {
@@ -17,7 +17,7 @@ namespace mps::app {
 #ifdef MPS_HAVE_MPI
 
 struct ProcessSession::Impl {
-  dist::PetscSession petsc;
+  distributed::PetscSession petsc;
 };
 
 ProcessSession::ProcessSession() : impl_(std::make_unique<Impl>()) {
@@ -86,7 +86,7 @@ int agree_on(int code) {
 template <int D>
 void Distribution<D>::distribute(const ParticleSet<D>& all, ParticleSet<D>& mine) {
 #ifdef MPS_HAVE_MPI
-  if (auto* ex = dynamic_cast<dist::MpiExchange<D>*>(exchange.get())) {
+  if (auto* ex = dynamic_cast<distributed::MpiExchange<D>*>(exchange.get())) {
     ex->distribute(all, mine);
     return;
   }
@@ -110,15 +110,16 @@ Distribution<D> make_distribution(const Case& c, const std::string& case_file) {
 #ifdef MPS_HAVE_MPI
   if (solver == PpeSolver::petsc) {
     try {
-      d.external = std::make_unique<dist::PetscSolver>(MPI_COMM_WORLD, c.distributed.petsc_options);
+      d.external =
+          std::make_unique<distributed::PetscSolver>(MPI_COMM_WORLD, c.distributed.petsc_options);
     } catch (const std::exception& e) {
       throw CaseError(case_file + ": ppe.petsc_options = \"" + c.distributed.petsc_options +
                       "\": " + e.what());
     }
   }
   if (ranks > 1)
-    d.exchange =
-        std::make_unique<dist::MpiExchange<D>>(MPI_COMM_WORLD, double(c.distributed.max_imbalance));
+    d.exchange = std::make_unique<distributed::MpiExchange<D>>(MPI_COMM_WORLD,
+                                                               double(c.distributed.max_imbalance));
 #endif
   return d;
 }

@@ -32,7 +32,7 @@ enum class SurfaceDetection {
 enum class PpeSolver {
   automatic,  ///< cg on one process, petsc on several
   cg,         ///< our PCG (ppe/pcg.hpp), one process
-  petsc       ///< PETSc KSP (src/mps/dist), any number of MPI ranks; MPS_ENABLE_MPI builds
+  petsc       ///< PETSc KSP (src/mps/distributed), any number of MPI ranks; MPS_ENABLE_MPI builds
 };
 
 enum class Preconditioner {

@@ -1,5 +1,5 @@
 #pragma once
-// A pressure solve by an outside library (PETSc, src/mps/dist), with the
+// A pressure solve by an outside library (PETSc, src/mps/distributed), with the
 // same contract as PcgSolver: A x = b to ||b - A x|| <= tol ||b||, x holding
 // the initial guess on entry.
 #include <cstdint>

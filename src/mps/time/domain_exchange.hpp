@@ -1,7 +1,7 @@
 #pragma once
 // What the time step needs from a spatial domain decomposition, without
 // naming MPI: the solver is compiled the same way with and without
-// MPS_ENABLE_MPI, and src/mps/dist implements this interface on MPI.
+// MPS_ENABLE_MPI, and src/mps/distributed implements this interface on MPI.
 //
 // A rank's ParticleSet holds its owned particles [0, owned()) followed by
 // ghost copies of other ranks' particles near its subdomain. Kernels run on

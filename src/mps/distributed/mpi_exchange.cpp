@@ -1,4 +1,4 @@
-#include "mps/dist/mpi_exchange.hpp"
+#include "mps/distributed/mpi_exchange.hpp"
 
 #include <algorithm>
 #include <numeric>
@@ -7,7 +7,7 @@
 
 #include "mps/exec/timers.hpp"
 
-namespace mps::dist {
+namespace mps::distributed {
 
 template <int D>
 MpiExchange<D>::MpiExchange(MPI_Comm comm, double max_imbalance)
@@ -254,4 +254,4 @@ ExchangeSummary MpiExchange<D>::summary() {
 template class MpiExchange<2>;
 template class MpiExchange<3>;
 
-}  // namespace mps::dist
+}  // namespace mps::distributed

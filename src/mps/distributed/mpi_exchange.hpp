@@ -7,11 +7,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "mps/dist/orb_decomposition.hpp"
-#include "mps/dist/particle_record.hpp"
+#include "mps/distributed/orb_decomposition.hpp"
+#include "mps/distributed/particle_record.hpp"
 #include "mps/time/domain_exchange.hpp"
 
-namespace mps::dist {
+namespace mps::distributed {
 
 /// Bytes and messages this rank sent, summed since the last reset.
 struct CommVolume {
@@ -93,4 +93,4 @@ class MpiExchange final : public DomainExchange<D> {
   CommVolume volume_;
 };
 
-}  // namespace mps::dist
+}  // namespace mps::distributed

@@ -11,7 +11,7 @@
 
 #include "mps/ppe/external_solver.hpp"
 
-namespace mps::dist {
+namespace mps::distributed {
 
 /// The options of ppe.petsc_options when the case gives none.
 inline constexpr const char* kDefaultPetscOptions =
@@ -53,4 +53,4 @@ class PetscSession {
   PetscSession& operator=(const PetscSession&) = delete;
 };
 
-}  // namespace mps::dist
+}  // namespace mps::distributed

@@ -1,10 +1,10 @@
-#include "mps/dist/orb_decomposition.hpp"
+#include "mps/distributed/orb_decomposition.hpp"
 
 #include <algorithm>
 #include <array>
 #include <limits>
 
-namespace mps::dist {
+namespace mps::distributed {
 
 namespace {
 
@@ -162,4 +162,4 @@ std::size_t OrbDecomposition<D>::cuts() const {
 template class OrbDecomposition<2>;
 template class OrbDecomposition<3>;
 
-}  // namespace mps::dist
+}  // namespace mps::distributed

@@ -11,7 +11,7 @@
 
 #include "mps/core/vec.hpp"
 
-namespace mps::dist {
+namespace mps::distributed {
 
 template <int D>
 class OrbDecomposition {
@@ -47,4 +47,4 @@ class OrbDecomposition {
   std::vector<Node> nodes_{Node{}};
 };
 
-}  // namespace mps::dist
+}  // namespace mps::distributed

@@ -1,4 +1,4 @@
-#include "mps/dist/petsc_solver.hpp"
+#include "mps/distributed/petsc_solver.hpp"
 
 #include <algorithm>
 
@@ -8,7 +8,7 @@
 #include <string>
 #include "mps/exec/timers.hpp"
 
-namespace mps::dist {
+namespace mps::distributed {
 
 namespace {
 
@@ -173,4 +173,4 @@ ppe::SolveResult PetscSolver::solve(ppe::CsrView a, exec::View<const std::int64_
   return result;
 }
 
-}  // namespace mps::dist
+}  // namespace mps::distributed

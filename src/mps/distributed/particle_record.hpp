@@ -8,7 +8,7 @@
 
 #include "mps/core/particle_set.hpp"
 
-namespace mps::dist {
+namespace mps::distributed {
 
 template <int D>
 struct ParticleRecord {
@@ -59,4 +59,4 @@ void append(ParticleSet<D>& p, const ParticleRecord<D>* rec, std::size_t n) {
   }
 }
 
-}  // namespace mps::dist
+}  // namespace mps::distributed

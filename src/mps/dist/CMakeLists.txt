@@ -1,4 +1,0 @@
-# The MPI domain decomposition and the PETSc pressure solve (MPS_ENABLE_MPI).
-add_library(mps_dist STATIC orb_decomposition.cpp mpi_exchange.cpp petsc_solver.cpp)
-target_link_libraries(mps_dist PUBLIC mps_time MPI::MPI_CXX PkgConfig::PETSC)
-target_compile_definitions(mps_dist PUBLIC MPS_HAVE_MPI)
