@@ -14,10 +14,10 @@
 #include <random>
 #include <vector>
 
-#include "mps/core/scheme_constants.hpp"
 #include "mps/exec/buffer.hpp"
 #include "mps/neighbor/neighbor_search.hpp"
 #include "mps/operators/operators.hpp"
+#include "mps/operators/scheme_constants.hpp"
 #include "mps/setup/particle_builder.hpp"
 #include "mps/time/solver.hpp"
 

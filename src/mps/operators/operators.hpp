@@ -7,9 +7,9 @@
 
 #include "mps/core/params.hpp"
 #include "mps/core/particle_set.hpp"
-#include "mps/core/scheme_constants.hpp"
 #include "mps/exec/buffer.hpp"
 #include "mps/neighbor/neighbor_search.hpp"
+#include "mps/operators/scheme_constants.hpp"
 
 namespace mps::ops {
 

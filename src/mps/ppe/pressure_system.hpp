@@ -8,8 +8,8 @@
 // keeps A symmetric); dummy particles take no part in the PPE.
 #include "mps/core/params.hpp"
 #include "mps/core/particle_set.hpp"
-#include "mps/core/scheme_constants.hpp"
 #include "mps/neighbor/neighbor_search.hpp"
+#include "mps/operators/scheme_constants.hpp"
 #include "mps/ppe/csr_matrix.hpp"
 
 namespace mps::ppe {

@@ -7,8 +7,8 @@
 
 #include "mps/core/params.hpp"
 #include "mps/core/particle_set.hpp"
-#include "mps/core/scheme_constants.hpp"
 #include "mps/neighbor/neighbor_search.hpp"
+#include "mps/operators/scheme_constants.hpp"
 #include "mps/ppe/aggregation_grid.hpp"
 #include "mps/ppe/external_solver.hpp"
 #include "mps/ppe/multigrid.hpp"

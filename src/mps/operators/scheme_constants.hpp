@@ -1,6 +1,7 @@
 #pragma once
-// Constants of the discretisation, computed once from the parameters:
-// absolute radii, lattice n0 and lambda for each radius, and C of kondo2007.
+// Constants of the discretisation, computed once from the parameters with the
+// kernels/ formulas: absolute radii, lattice n0 and lambda for each radius, and
+// C of kondo2007. Host only; the operators and the PPE take them by value.
 #include "mps/core/params.hpp"
 
 namespace mps {

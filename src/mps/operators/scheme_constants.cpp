@@ -1,4 +1,4 @@
-#include "mps/core/scheme_constants.hpp"
+#include "mps/operators/scheme_constants.hpp"
 
 #include <cmath>
 
