@@ -53,8 +53,9 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
 # Settings every mps target shares, host or device.
+# No include directory here: each module target exposes its own headers
+# (mps_module_headers below).
 add_library(mps_options INTERFACE)
-target_include_directories(mps_options INTERFACE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(mps_options INTERFACE
   $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic>
   $<$<COMPILE_LANGUAGE:CUDA>:--extended-lambda --expt-relaxed-constexpr
@@ -83,6 +84,27 @@ endif()
 function(mps_kernel_sources)
   if(MPS_ENABLE_CUDA)
     set_source_files_properties(${ARGN} PROPERTIES LANGUAGE CUDA)
+  endif()
+endfunction()
+
+# mps_module_headers(<name>): the include root of the module src/mps/<name>,
+# target mps_<name>. Headers are included as "mps/<name>/x.hpp". Each module
+# gets its own root in the build tree, include/<name>/, that holds one
+# symbolic link, mps/<name> -> src/mps/<name>, and its target puts only that
+# root on its include path (PUBLIC). A target therefore sees its own headers
+# and those of the modules it links, directly or through their PUBLIC links,
+# and nothing else: the header of a module it does not link is "No such file"
+# at compile time (tests/layering checks this). There is no src/ on any
+# include path.
+function(mps_module_headers name)
+  set(root ${PROJECT_BINARY_DIR}/include/${name})
+  file(MAKE_DIRECTORY ${root}/mps)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/mps/${name} ${root}/mps/${name} SYMBOLIC)
+  get_target_property(type mps_${name} TYPE)
+  if(type STREQUAL "INTERFACE_LIBRARY")
+    target_include_directories(mps_${name} INTERFACE ${root})
+  else()
+    target_include_directories(mps_${name} PUBLIC ${root})
   endif()
 endfunction()
 

@@ -1,10 +1,16 @@
-# One target per module; the dependency direction is
-# exec <- core <- neighbor, kernels <- operators <- ppe <- time <- setup, io <- app,
-# and time <- distributed <- app with MPS_ENABLE_MPI.
-foreach(module exec core neighbor kernels operators ppe time setup io)
-  add_subdirectory(${module})
-endforeach()
+# One target per module, mps_<module>, that links exactly the modules its
+# sources include and exposes only its own headers (mps_module_headers in the
+# top-level CMakeLists.txt), so an include of a module it does not link fails
+# to compile. The graph (docs/architecture.md draws it):
+#   exec <- core <- kernels, neighbor <- operators <- ppe <- time <- app
+#   core, kernels <- setup <- io <- app
+#   time <- distributed <- app            (MPS_ENABLE_MPI)
+set(mps_modules exec core neighbor kernels operators ppe time setup io)
 if(MPS_ENABLE_MPI)
-  add_subdirectory(distributed)
+  list(APPEND mps_modules distributed)
 endif()
-add_subdirectory(app)
+list(APPEND mps_modules app)
+foreach(module ${mps_modules})
+  add_subdirectory(${module})
+  mps_module_headers(${module})
+endforeach()

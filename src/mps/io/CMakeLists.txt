@@ -1,4 +1,5 @@
 # Host-only I/O: case files, VTU/PVD frames, CSV stats, JSON summaries.
+# Links mps_setup: a case describes the geometry primitives of setup/geometry.hpp.
 # Compiled by g++ only: toml++, spdlog and fmt do not build under nvcc.
 add_library(mps_io STATIC
   atomic_file.cpp
@@ -13,5 +14,5 @@ add_library(mps_io STATIC
   stats_csv.cpp
   summary_json.cpp
   checkpoint.cpp)
-target_link_libraries(mps_io PUBLIC mps_core tomlplusplus::tomlplusplus spdlog::spdlog fmt::fmt
+target_link_libraries(mps_io PUBLIC mps_setup mps_core tomlplusplus::tomlplusplus spdlog::spdlog fmt::fmt
                       nlohmann_json::nlohmann_json)
