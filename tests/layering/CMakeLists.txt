@@ -11,12 +11,13 @@
 set(mps_layering_probes
   core:kernels/lattice.hpp:fail  # make_scheme_constants' old home
   kernels:operators/operators.hpp:fail
-  neighbor:kernels/weight.hpp:fail
+  kernels:neighbor/neighbor_search.hpp:fail
   operators:ppe/pcg.hpp:fail
   ppe:time/solver.hpp:fail
   setup:io/case.hpp:fail
-  io:time/solver.hpp:fail
+  io:app/progress.hpp:fail
   time:app/progress.hpp:fail
+  setup:time/solver.hpp:fail
   io:setup/geometry.hpp:pass)
 if(MPS_ENABLE_MPI)
   list(APPEND mps_layering_probes time:distributed/mpi_exchange.hpp:fail)
