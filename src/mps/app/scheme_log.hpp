@@ -3,8 +3,8 @@
 // from it: lattice constants, surface tension, the speed limit.
 #include <spdlog/logger.h>
 
-#include "mps/core/scheme_constants.hpp"
 #include "mps/io/case.hpp"
+#include "mps/operators/scheme_constants.hpp"
 
 namespace mps::app {
 
