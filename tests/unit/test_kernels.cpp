@@ -17,7 +17,7 @@
 
 #include "../support/backends.hpp"
 #include "kernel_launches.hpp"
-#include "mps/core/scheme_constants.hpp"
+#include "mps/operators/scheme_constants.hpp"
 #include "mps/kernels/collision.hpp"
 #include "mps/kernels/gradient_iribe_nakaza2011.hpp"
 #include "mps/kernels/gradient_standard.hpp"
