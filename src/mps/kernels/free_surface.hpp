@@ -28,7 +28,7 @@ struct WeightedOffsetSum {
   Real re;
   Vec<D> sum = Vec<D>::zero();
   MPS_HD void operator()(Index, const Vec<D>& rij, Real r2) {
-    sum += rij * weight(std::sqrt(r2), re);
+    sum += rij * weight_inside(std::sqrt(r2), re);
   }
 };
 

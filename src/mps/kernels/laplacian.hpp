@@ -18,7 +18,8 @@ MPS_HD inline Real laplacian_coefficient(int dim, Real n0, Real lambda) {
 struct LaplacianPair {
   Real re;
   MPS_HD Real radius2() const { return re * re; }
-  MPS_HD Real weight_at(Real r) const { return weight(r, re); }
+  /// For 0 < r <= re: the callers visit only the pairs inside the radius.
+  MPS_HD Real weight_at(Real r) const { return weight_inside(r, re); }
 };
 
 /// The pair sum sum_j (phi_j - phi_i) w_ij before the coefficient, for a

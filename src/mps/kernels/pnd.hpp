@@ -13,7 +13,7 @@ struct PndSum {
   Real n = 0;
   template <int D>
   MPS_HD void operator()(Index, const Vec<D>&, Real r2) {
-    n += weight(std::sqrt(r2), re);
+    n += weight_inside(std::sqrt(r2), re);
   }
 };
 

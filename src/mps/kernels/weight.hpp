@@ -6,11 +6,19 @@
 
 namespace mps::kernels {
 
+/// w(r) for a pair the caller knows to be inside 0 < r <= re (the neighbour
+/// loop tests r^2 before the square root; at r = re it gives 0 as well).
 /// Templated on the number type so that the lattice sums (always in double)
 /// and the kernels (in Real) share this one definition.
 template <class T>
+MPS_HD inline T weight_inside(T r, T re) {
+  return re / r - T(1);
+}
+
+/// w(r), zero outside 0 < r < re.
+template <class T>
 MPS_HD inline T weight(T r, T re) {
-  return (r > T(0) && r < re) ? re / r - T(1) : T(0);
+  return (r > T(0) && r < re) ? weight_inside(r, re) : T(0);
 }
 
 /// Whether a pair at squared distance r2 is inside the radius (re2 = re^2).

@@ -13,9 +13,13 @@ std::size_t collide(exec::Backend b, ParticleView<D> p, NeighborList nl, const S
   // Two passes so that every particle sees its partners' pre-collision velocity.
   exec::parallel_for(
       b, "collision", p.n, MPS_LAMBDA(std::size_t i) {
-        kernels::CollisionSum<D> sum{p.vel, p.vel[i], e};
-        if (p.is_fluid(i)) for_each_neighbor(p, nl, i, dist2, AnyNeighbor{}, sum);
-        du[i] = sum.change;
+        Vec<D> change = Vec<D>::zero();
+        if (p.is_fluid(i)) {
+          kernels::CollisionSum<D> sum{p.vel, p.vel[i], e};
+          for_each_neighbor(p, nl, i, dist2, AnyNeighbor{}, sum);
+          change = sum.change;
+        }
+        du[i] = change;
       });
   return exec::reduce_sum<std::size_t>(
       b, "collision_apply", p.n, MPS_LAMBDA(std::size_t i) {
