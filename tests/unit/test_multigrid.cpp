@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "../support/backends.hpp"
+#include "../support/eigen_csr.hpp"
 #include "../support/on_backend.hpp"
 #include "../support/tank.hpp"
 #include "mps/neighbor/neighbor_search.hpp"
@@ -98,18 +99,6 @@ Tank<3> mid_3d() {
   return Tank<3>({0.2, 0.15, 0.1}, {0.3, 0.2, 0.1}, 0.005);
 }
 
-/// A matrix of any space in Eigen.
-Eigen::SparseMatrix<double> to_eigen(const ppe::CsrView& view) {
-  const test::HostCsr m(view);
-  std::vector<Eigen::Triplet<double>> t;
-  for (std::size_t i = 0; i < m.rows; ++i)
-    for (Offset k = m.row_ptr[i]; k < m.row_ptr[i + 1]; ++k)
-      t.emplace_back(static_cast<int>(i), m.col[k], m.val[k]);
-  Eigen::SparseMatrix<double> a(static_cast<int>(m.rows), static_cast<int>(m.rows));
-  a.setFromTriplets(t.begin(), t.end());
-  return a;
-}
-
 std::vector<double> random_vector(std::size_t n, unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> g;
@@ -143,8 +132,8 @@ TEST_P(Multigrid, CoarseOperatorsAreGalerkinProducts) {
   ASSERT_TRUE(mg.setup(on.a(), on.coords.cview(), t.dims));
   ASSERT_GE(mg.levels().size(), 3u);
   for (std::size_t l = 0; l + 1 < mg.levels().size(); ++l) {
-    const Eigen::SparseMatrix<double> a = to_eigen(mg.matrix(l));
-    const Eigen::SparseMatrix<double> ac = to_eigen(mg.matrix(l + 1));
+    const Eigen::SparseMatrix<double> a = test::to_eigen(mg.matrix(l));
+    const Eigen::SparseMatrix<double> ac = test::to_eigen(mg.matrix(l + 1));
     const std::vector<Index> agg = test::host_copy(mg.aggregates(l));
     const std::vector<Offset> row_ptr = test::host_copy(mg.matrix(l).row_ptr);
     std::vector<Eigen::Triplet<double>> pt;
@@ -214,7 +203,7 @@ TEST_P(Multigrid, VcycleIsSymmetricPositiveDefinite) {
 template <int D>
 void expect_same_solution(exec::Backend be, Tank<D>& t) {
   const std::size_t n = t.rows();
-  const Eigen::SparseMatrix<double> a = to_eigen(t.a());
+  const Eigen::SparseMatrix<double> a = test::to_eigen(t.a());
   Eigen::VectorXd b(static_cast<int>(n));
   for (std::size_t i = 0; i < n; ++i) b[static_cast<int>(i)] = t.sys.rhs()[i];
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg;

@@ -12,6 +12,7 @@
 #include <random>
 
 #include "../support/backends.hpp"
+#include "../support/eigen_csr.hpp"
 #include "../support/on_backend.hpp"
 #include "../support/ppe_tank.hpp"
 #include "mps/neighbor/neighbor_search.hpp"
@@ -23,23 +24,10 @@
 namespace mps {
 namespace {
 
-Eigen::SparseMatrix<double> eigen_matrix(const ppe::CsrView& view) {
-  const test::HostCsr m(view);
-  std::vector<Eigen::Triplet<double>> t;
-  for (std::size_t i = 0; i < m.rows; ++i)
-    for (Offset k = m.row_ptr[i]; k < m.row_ptr[i + 1]; ++k)
-      t.emplace_back(static_cast<int>(i), m.col[k], m.val[k]);
-  Eigen::SparseMatrix<double> a(static_cast<int>(m.rows), static_cast<int>(m.rows));
-  a.setFromTriplets(t.begin(), t.end());
-  return a;
-}
-
 struct Fixture : test::PpeTank {
   explicit Fixture(SourceTerm st) : PpeTank(st) {}
 
-  Eigen::SparseMatrix<double> eigen_matrix() const {
-    return mps::eigen_matrix(sys.matrix().view());
-  }
+  Eigen::SparseMatrix<double> eigen_matrix() const { return test::to_eigen(sys.matrix().view()); }
 };
 
 /// The host tank's PPE assembled again on backend b, from copies of its
@@ -69,7 +57,7 @@ class Ppe : public test::BackendTest {};
 TEST_P(Ppe, MatrixIsSymmetricWithIdentityDirichletRows) {
   Fixture f(SourceTerm::kondo_koshizuka2011);
   const AssembledOn on(backend(), f);
-  const auto a = eigen_matrix(on.sys.matrix().view());
+  const auto a = test::to_eigen(on.sys.matrix().view());
   const std::vector<Real> rhs = test::host_copy(on.sys.rhs());
   const Eigen::SparseMatrix<double> diff = a - Eigen::SparseMatrix<double>(a.transpose());
   EXPECT_LT(diff.norm(), 1e-12 * a.norm());
