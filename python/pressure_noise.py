@@ -1,10 +1,16 @@
 #!/usr/bin/python3
-"""Step-to-step pressure noise of a run written with a frame every step.
+"""Step-to-step pressure noise of a run.
 
     /usr/bin/python3 python/pressure_noise.py OUTPUT_DIR --height H [--density RHO]
         [--from T0] [--to T1] [--corner X Y] [--json FILE]
 
-For each frame (particles matched by id between frames):
+From stats.csv (every run, every step):
+  stats_clamped_mean, stats_clamped_max   its clamped_share column
+  stats_collapsed   steps with more than half of the interior fluid clamped
+  mean_pressure_noise   rms of the second difference of mean_pressure over
+            its mean: the step-to-step flicker of the interior pressure
+From the frames, where the run wrote one every step (particles matched by
+id between frames):
   clamped   share of fluid particles off the free surface with p == 0
             (the PPE's solution clamped at zero, not a Dirichlet particle)
   noise     rms over interior fluid particles of p^{k+1} - 2 p^k + p^{k-1},
@@ -74,6 +80,25 @@ def measure(frames, rho, g, height, corner):
     }
 
 
+def from_stats(directory, t0, t1):
+    s = mps_post.stats(directory)
+    if "clamped_share" not in s:
+        return {}
+    keep = (s["time"] >= t0) & (s["time"] <= t1)
+    share, mean_p = s["clamped_share"][keep], s["mean_pressure"][keep]
+    if len(share) < 3:
+        return {}
+    noise = float(np.sqrt(np.mean(np.diff(mean_p, 2) ** 2)) / np.mean(mean_p)) \
+        if np.mean(mean_p) > 0 else float("nan")
+    return {
+        "steps": int(len(share)),
+        "stats_clamped_mean": float(np.mean(share)),
+        "stats_clamped_max": float(np.max(share)),
+        "stats_collapsed": int(np.sum(share > 0.5)),
+        "mean_pressure_noise": noise,
+    }
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("directory")
@@ -87,10 +112,13 @@ def main():
     ap.add_argument("--json")
     a = ap.parse_args()
     corner = a.corner or (a.height / 4, a.height / 4)
+    r = from_stats(a.directory, a.t0, a.t1)
     frames = load(a.directory, a.t0, a.t1)
-    if len(frames) < 3:
-        sys.exit(f"pressure_noise.py: {a.directory}: fewer than 3 frames in [{a.t0}, {a.t1}]")
-    r = measure(frames, a.density, a.gravity, a.height, corner)
+    if len(frames) >= 3:
+        r.update(measure(frames, a.density, a.gravity, a.height, corner))
+    if not r:
+        sys.exit(f"pressure_noise.py: {a.directory}: no clamped_share in stats.csv and fewer "
+                 f"than 3 frames in [{a.t0}, {a.t1}]")
     for k, v in r.items():
         print(f"{k:18s} {v}")
     if a.json:

@@ -17,7 +17,7 @@ struct DivergenceSum {
   Vec<D> ui;
   Real sum = 0;
   MPS_HD void operator()(Index j, const Vec<D>& rij, Real r2) {
-    const Real w = weight(std::sqrt(r2), re);
+    const Real w = weight_inside(std::sqrt(r2), re);
     sum += dot(vel[static_cast<std::size_t>(j)] - ui, rij) * (w / r2);
   }
   MPS_HD Real divergence(Real n0) const { return sum * (Real(D) / n0); }

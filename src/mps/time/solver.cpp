@@ -79,11 +79,25 @@ MeanAcc pnd_error_sums(exec::Backend b, ParticleView<D> p, Real n0) {
       });
 }
 
+/// Over the fluid particles off the free surface (the PPE's fluid unknowns):
+/// how many had a negative solution, the sum of their pressure after the
+/// clamp, and how many there are.
+struct ClampSums {
+  Real clamped = 0, pressure = 0, count = 0;
+  MPS_HD ClampSums operator+(const ClampSums& o) const {
+    return ClampSums{clamped + o.clamped, pressure + o.pressure, count + o.count};
+  }
+};
+
+/// p = max(p, 0), and 0 on dummies (which are not unknowns).
 template <int D>
-void clamp_pressure(exec::Backend b, ParticleView<D> p) {
-  exec::parallel_for(
+ClampSums clamp_pressure(exec::Backend b, ParticleView<D> p) {
+  return exec::reduce_sum<ClampSums>(
       b, "pressure_clamp", p.n, MPS_LAMBDA(std::size_t i) {
-        if (p.pressure[i] < Real(0) || p.is_dummy(i)) p.pressure[i] = 0;
+        const bool negative = p.pressure[i] < Real(0);
+        if (negative || p.is_dummy(i)) p.pressure[i] = 0;
+        if (!p.is_fluid(i) || p.surface[i] != 0) return ClampSums{};
+        return ClampSums{negative ? Real(1) : Real(0), p.pressure[i], Real(1)};
       });
 }
 
@@ -243,7 +257,13 @@ StepReport Solver<D>::step() {
   rep.ppe_residual = solve.relative_residual;
   rep.ppe_converged = solve.converged;
   consecutive_ppe_failures_ = solve.converged ? 0 : consecutive_ppe_failures_ + 1;
-  detail::clamp_pressure(b, p);
+  {
+    const detail::ClampSums c = detail::clamp_pressure(b, p);
+    double sums[3] = {double(c.clamped), double(c.pressure), double(c.count)};
+    if (exchange_) exchange_->sum(sums, 3);
+    rep.clamped_share = sums[2] > 0 ? Real(sums[0] / sums[2]) : Real(0);
+    rep.mean_pressure = sums[2] > 0 ? Real(sums[1] / sums[2]) : Real(0);
+  }
   refresh(particles_.pressure);
 
   rep.gradient_fallbacks = static_cast<std::size_t>(global_sum(double(ops::pressure_gradient(

@@ -21,6 +21,10 @@ struct StepReport {
   std::size_t collisions = 0;
   std::size_t removed_particles = 0;  ///< left the domain during this step
   Real mean_pnd_error = 0;            ///< mean |n* - n0| / n0 over fluid particles off the surface
+  /// Share of the fluid particles off the free surface whose PPE solution
+  /// was negative and was set to 0: not Dirichlet particles, the clamp.
+  Real clamped_share = 0;
+  Real mean_pressure = 0;  ///< mean pressure (Pa) of the fluid particles off the free surface
 };
 
 }  // namespace mps
