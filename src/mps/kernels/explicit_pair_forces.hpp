@@ -10,25 +10,30 @@
 
 namespace mps::kernels {
 
-template <int D>
+/// Without tension the neighbour loop's radius is the viscous one, and
+/// every pair it visits is a viscous pair: no second test.
+template <int D, bool WithTension>
 struct ExplicitPairForces {
   LaplacianSum<Vec<D>> viscous;  ///< sum_j (u_j - u_i) w_ij
   Kondo2007ForceSum<D> tension;  ///< sum of the kondo2007 pair accelerations
-  bool with_tension;
 
   /// The radius the neighbour loop must cover.
   MPS_HD Real radius2() const {
-    const Real re = with_tension && tension.re > viscous.pair.re ? tension.re : viscous.pair.re;
+    const Real re = WithTension && tension.re > viscous.pair.re ? tension.re : viscous.pair.re;
     return re * re;
   }
 
   MPS_HD void operator()(Index j, const Vec<D>& rij, Real r2) {
-    const bool viscous_pair = within(r2, viscous.pair.radius2());
-    const bool tension_pair = with_tension && r2 < tension.re * tension.re;
-    if (!viscous_pair && !tension_pair) return;
-    const Real r = std::sqrt(r2);
-    if (viscous_pair) viscous.add(j, r);
-    if (tension_pair) tension.add(j, rij, r);
+    if constexpr (!WithTension) {
+      viscous.add(j, std::sqrt(r2));
+    } else {
+      const bool viscous_pair = within(r2, viscous.pair.radius2());
+      const bool tension_pair = r2 < tension.re * tension.re;
+      if (!viscous_pair && !tension_pair) return;
+      const Real r = std::sqrt(r2);
+      if (viscous_pair) viscous.add(j, r);
+      if (tension_pair) tension.add(j, rij, r);
+    }
   }
 };
 

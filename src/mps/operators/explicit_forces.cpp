@@ -5,14 +5,14 @@
 
 namespace mps::ops {
 
-template <int D>
-void explicit_acceleration(exec::Backend b, ParticleView<D> p, NeighborList nl,
-                           const SolverParams& s, const SchemeConstants& c,
-                           exec::View<Vec<D>> acc) {
-  Vec<D> g;
-  for (int d = 0; d < D; ++d) g[d] = s.gravity[static_cast<std::size_t>(d)];
-  const Real nu_lap = s.kinematic_viscosity * c.laplacian_coefficient;
-  kernels::ExplicitPairForces<D> pairs{};
+namespace detail {
+
+/// One instantiation with and one without the surface tension, chosen
+/// outside the loop.
+template <int D, bool WithTension>
+void explicit_loop(exec::Backend b, ParticleView<D> p, NeighborList nl, Vec<D> g, Real nu_lap,
+                   const SchemeConstants& c, exec::View<Vec<D>> acc) {
+  kernels::ExplicitPairForces<D, WithTension> pairs{};
   pairs.viscous.pair = kernels::LaplacianPair{c.re_laplacian};
   pairs.viscous.phi = p.vel;
   pairs.tension.l0 = c.l0;
@@ -20,7 +20,6 @@ void explicit_acceleration(exec::Backend b, ParticleView<D> p, NeighborList nl,
   pairs.tension.c_fluid = c.st_coefficient / c.particle_mass;
   pairs.tension.c_wall = c.st_wall_coefficient / c.particle_mass;
   pairs.tension.kind = p.kind;
-  pairs.with_tension = c.st_coefficient != Real(0);
   const Real radius2 = pairs.radius2();
   exec::parallel_for(
       b, "explicit_forces", p.n, MPS_LAMBDA(std::size_t i) {
@@ -28,12 +27,27 @@ void explicit_acceleration(exec::Backend b, ParticleView<D> p, NeighborList nl,
           acc[i] = Vec<D>::zero();
           return;
         }
-        kernels::ExplicitPairForces<D> f = pairs;
+        kernels::ExplicitPairForces<D, WithTension> f = pairs;
         f.viscous.phi_i = p.vel[i];
         f.viscous.sum = Vec<D>::zero();
         for_each_neighbor(p, nl, i, radius2, AnyNeighbor{}, f);
         acc[i] = g + f.viscous.sum * nu_lap + f.tension.sum;
       });
+}
+
+}  // namespace detail
+
+template <int D>
+void explicit_acceleration(exec::Backend b, ParticleView<D> p, NeighborList nl,
+                           const SolverParams& s, const SchemeConstants& c,
+                           exec::View<Vec<D>> acc) {
+  Vec<D> g;
+  for (int d = 0; d < D; ++d) g[d] = s.gravity[static_cast<std::size_t>(d)];
+  const Real nu_lap = s.kinematic_viscosity * c.laplacian_coefficient;
+  if (c.st_coefficient != Real(0))
+    detail::explicit_loop<D, true>(b, p, nl, g, nu_lap, c, acc);
+  else
+    detail::explicit_loop<D, false>(b, p, nl, g, nu_lap, c, acc);
 }
 
 template void explicit_acceleration<2>(exec::Backend, ParticleView<2>, NeighborList,
