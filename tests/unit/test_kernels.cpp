@@ -17,8 +17,8 @@
 
 #include "../support/backends.hpp"
 #include "kernel_launches.hpp"
-#include "mps/operators/scheme_constants.hpp"
 #include "mps/kernels/collision.hpp"
+#include "mps/kernels/divergence.hpp"
 #include "mps/kernels/gradient_iribe_nakaza2011.hpp"
 #include "mps/kernels/gradient_standard.hpp"
 #include "mps/kernels/laplacian.hpp"
@@ -28,6 +28,7 @@
 #include "mps/kernels/weight.hpp"
 #include "mps/neighbor/neighbor_search.hpp"
 #include "mps/operators/operators.hpp"
+#include "mps/operators/scheme_constants.hpp"
 
 namespace mps {
 namespace {
@@ -182,6 +183,44 @@ TEST(SourceTerm, VanishesAtRestForAnyBetaGamma) {
       const auto c = kernels::kondo_koshizuka2011_source(beta, gamma);
       EXPECT_EQ(kernels::source_term(c, 6.54, 6.54, 6.54, 6.54, 1e-3), 0.0);
     }
+}
+
+// The divergence model is exact for a linear velocity u = A r on a perfect
+// lattice: sum_j w r_ij (x) r_ij / r^2 = (n0 / d) I by the lattice's
+// symmetry, so <div u> = trace(A) to round-off (1e-12 of |A|).
+template <int D>
+void divergence_of_linear_is_trace(double re) {
+  kernels::Mat<D> a;
+  for (int r = 0; r < D; ++r)
+    for (int c = 0; c < D; ++c) a.a[r][c] = 0.3 * (r + 1) - 0.7 * c + (r == c ? 1.0 : 0.0);
+  const auto offsets = lattice_offsets<D>(re, 0.0, 1);
+  std::vector<Vec<D>> vel;
+  for (const auto& r : offsets) vel.push_back(kernels::mul(a, r));
+  kernels::DivergenceSum<D> div{re, exec::View<const Vec<D>>{vel.data(), vel.size()},
+                                Vec<D>::zero()};
+  for (std::size_t k = 0; k < offsets.size(); ++k)
+    div(static_cast<Index>(k), offsets[k], norm2(offsets[k]));
+  double trace = 0;
+  for (int d = 0; d < D; ++d) trace += a.a[d][d];
+  EXPECT_NEAR(div.divergence(kernels::lattice_constants(D, re).n0), trace, 1e-12 * 3.0)
+      << "D " << D << " re " << re;
+}
+
+TEST(Divergence, ExactForLinearVelocityOnPerfectLattice) {
+  for (double re : {2.1, 3.1}) {
+    divergence_of_linear_is_trace<2>(re);
+    divergence_of_linear_is_trace<3>(re);
+  }
+}
+
+// tanaka_masunaga2010: -div/dt where the PND is at n0; a compression
+// (div < 0, n^k > n0) gives a positive source, as the standard term does.
+TEST(SourceTerm, TanakaMasunagaDivergenceAndPndTerms) {
+  EXPECT_DOUBLE_EQ(kernels::tanaka_masunaga2010_source(-2.0, 6.5, 6.5, 1e-3, 0.01), 2000.0);
+  // 6.5 * 1.01 - 6.5 cancels to ~1e-14 relative
+  EXPECT_NEAR(kernels::tanaka_masunaga2010_source(0.0, 6.5 * 1.01, 6.5, 1e-3, 0.05), 500.0,
+              1e-9 * 500.0);
+  EXPECT_GT(kernels::tanaka_masunaga2010_source(-1.0, 6.6, 6.5, 1e-3, 0.01), 0.0);
 }
 
 TEST(SurfaceTensionKondo2007, LatticeSumsMatchReference) {
