@@ -24,7 +24,9 @@ MPS_HD inline void kernel_samples(Real x, Real* out) {
   const Real l0 = Real(0.01), re = Real(3.2) * l0;
   const Real r = x * Real(3.5) * l0;  // inside and beyond the support
   out[0] = kernels::weight(r, Real(2.1) * l0);
-  out[1] = kernels::weight_of_r2(r * r, Real(2.1) * l0);
+  const Real re21 = Real(2.1) * l0;  // as the neighbour loop and a pair functor take w:
+  out[1] = kernels::within(r * r, re21 * re21) ? kernels::weight_inside(std::sqrt(r * r), re21)
+                                               : Real(0);
   out[2] = kernels::laplacian_coefficient(2, Real(6.54) + x, Real(2.5e-4) * x);
   out[3] = r < re ? kernels::kondo2007_potential(r, l0, re) : Real(0);
   const Vec<2> rij{{r * Real(0.6), r * Real(0.8)}};

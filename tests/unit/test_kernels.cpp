@@ -43,11 +43,16 @@ TEST(Weight, DefinitionAndSupport) {
   EXPECT_EQ(weight(0.0, 2.1), 0.0);  // no self contribution
 }
 
-// The loops take w from r^2 (no square root outside re): the same value as
-// weight(|r|) for every pair of the lattices the solver sees, support included.
-TEST(Weight, FromSquaredDistanceEqualsWeightOfDistance) {
-  EXPECT_EQ(kernels::weight_of_r2(0.0, 2.1), 0.0);
-  EXPECT_EQ(kernels::weight_of_r2(2.1 * 2.1, 2.1), 0.0);
+// The neighbour loop tests r^2 against re^2 and the pair functors then take
+// weight_inside(sqrt(r2)): together the same value as weight(|r|) for every
+// pair of the lattices the solver sees, the support's edge included.
+TEST(Weight, LoopTestThenWeightInsideEqualsWeight) {
+  const auto loop_weight = [](double r2, double re) {
+    return kernels::within(r2, re * re) ? kernels::weight_inside(std::sqrt(r2), re) : 0.0;
+  };
+  EXPECT_EQ(loop_weight(0.0, 2.1), 0.0);
+  EXPECT_EQ(loop_weight(2.1 * 2.1, 2.1), 0.0);
+  EXPECT_EQ(kernels::weight_inside(2.1, 2.1), 0.0);
   EXPECT_FALSE(kernels::within(0.0, 4.41));
   for (double re : {2.1, 3.1, 3.2, 4.0})
     for (int a = 0; a <= 5; ++a)
@@ -57,7 +62,7 @@ TEST(Weight, FromSquaredDistanceEqualsWeightOfDistance) {
           const Vec<3> d{(a + 0.5) * 0.01 - 0.5 * 0.01, (b + 0.5) * 0.01 - 0.5 * 0.01,
                          (c + 0.5) * 0.01 - 0.5 * 0.01};
           const double r2 = norm2(d);
-          EXPECT_EQ(kernels::weight_of_r2(r2, re * 0.01), weight(std::sqrt(r2), re * 0.01))
+          EXPECT_EQ(loop_weight(r2, re * 0.01), weight(std::sqrt(r2), re * 0.01))
               << a << " " << b << " " << c << " re " << re;
         }
 }

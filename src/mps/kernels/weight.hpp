@@ -28,10 +28,4 @@ MPS_HD inline bool within(Real r2, Real re2) {
   return r2 > Real(0) && r2 < re2;
 }
 
-/// w from the squared distance: the square root and the division only for
-/// pairs within re.
-MPS_HD inline Real weight_of_r2(Real r2, Real re) {
-  return within(r2, re * re) ? weight(std::sqrt(r2), re) : Real(0);
-}
-
 }  // namespace mps::kernels
