@@ -25,11 +25,11 @@ struct SourceTermCoefficients {
   Real c_disp = 1;
 };
 
-inline SourceTermCoefficients standard_source(Real relaxation) {
+MPS_HD inline SourceTermCoefficients standard_source(Real relaxation) {
   return {0, 0, relaxation};
 }
 
-inline SourceTermCoefficients kondo_koshizuka2011_source(Real beta, Real gamma) {
+MPS_HD inline SourceTermCoefficients kondo_koshizuka2011_source(Real beta, Real gamma) {
   return {Real(1) - beta, beta - gamma, gamma};
 }
 
