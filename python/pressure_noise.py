@@ -17,9 +17,8 @@ id between frames):
             relative to rho g H (H the initial column height)
 and for the run:
   corner    rms of the second difference of the mean fluid pressure in the
-            bottom corner box [0, X] x [0, Y] (x of the far wall side
-            excluded), over its mean: the figure docs/validation.md compares
-            with MPS-Basic.
+            bottom corner box [0, X] x [0, Y] (the corner at the origin,
+            where the column stands), over its mean.
   collapsed frames with more than half of the interior fluid at p == 0.
 """
 import argparse
