@@ -67,6 +67,8 @@ struct Options {
   bool sync_launches = false;
   /// Preconditioners to run each configuration with ("case": the case file's).
   std::vector<std::string> preconditioners{"case"};
+  /// Case keys set on every configuration (--set KEY=VALUE, repeatable).
+  std::vector<std::string> overrides;
   std::string filter;
   std::string json_file;
   std::string cases_dir = std::string(MPS_SOURCE_DIR) + "/cases";
@@ -107,6 +109,7 @@ std::vector<Config> configurations(bool large, bool gpu_sizes, bool mg_sizes) {
                "usage: mps_bench [--backend host|cuda] [--threads N] [--steps M]\n"
                "                 [--case-filter TEXT] [--json FILE] [--large] [--gpu-sizes]\n"
                "                 [--mg-sizes] [--preconditioner case|none|jacobi|multigrid|both]\n"
+               "                 [--set KEY=VALUE ...]\n"
                "                 [--warmup-time T | --warmup-steps K] [--spmv-repeats R]\n"
                "                 [--copy-mib MIB] [--copy-repeats R] [--cases DIR]\n"
                "                 [--sync-launches]\n");
@@ -160,6 +163,8 @@ Options parse(int argc, char** argv) {
       o.mg_sizes = true;
     } else if (a == "--sync-launches") {
       o.sync_launches = true;
+    } else if (a == "--set") {
+      o.overrides.push_back(value(i));
     } else if (a == "--preconditioner") {
       const std::string v = value(i);
       if (v == "both")
@@ -600,6 +605,7 @@ int main(int argc, char** argv) {
         std::vector<std::string> overrides{"simulation.particle_spacing=" +
                                            spacing_text(r.particle_spacing)};
         if (precond != "case") overrides.push_back("ppe.preconditioner=" + precond);
+        overrides.insert(overrides.end(), o.overrides.begin(), o.overrides.end());
         const Case c = read_case(o.cases_dir + "/" + cfg.file, overrides);
         r.preconditioner = precond != "case"                                      ? precond
                            : c.solver.preconditioner == Preconditioner::multigrid ? "multigrid"

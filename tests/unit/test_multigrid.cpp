@@ -10,6 +10,7 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -201,7 +202,7 @@ TEST_P(Multigrid, VcycleIsSymmetricPositiveDefinite) {
 // the difference of the solutions by ~1e-8 of their size, on either
 // backend (their round-off is far below that).
 template <int D>
-void expect_same_solution(exec::Backend be, Tank<D>& t) {
+void expect_same_solution(exec::Backend be, Tank<D>& t, ppe::MultigridOptions o = {}) {
   const std::size_t n = t.rows();
   const Eigen::SparseMatrix<double> a = test::to_eigen(t.a());
   Eigen::VectorXd b(static_cast<int>(n));
@@ -214,7 +215,7 @@ void expect_same_solution(exec::Backend be, Tank<D>& t) {
   ASSERT_EQ(cg.info(), Eigen::Success);
 
   const TankOn on(be, t);
-  ppe::MultigridPreconditioner mg(be);
+  ppe::MultigridPreconditioner mg(be, o);
   ASSERT_TRUE(mg.setup(on.a(), on.coords.cview(), t.dims));
   ppe::PcgSolver pcg(be);
   exec::Buffer<Real> x_mg_b(be, n), x_jacobi_b(be, n);
@@ -250,6 +251,80 @@ TEST_P(Multigrid, PcgMatchesJacobiPcgAndEigen2d) {
 TEST_P(Multigrid, PcgMatchesJacobiPcgAndEigen3d) {
   Tank<3> t = small_3d();
   expect_same_solution(backend(), t);
+}
+
+ppe::MultigridOptions single_cycle() {
+  ppe::MultigridOptions o;
+  o.precision = ppe::CyclePrecision::single_precision;
+  return o;
+}
+
+// The float cycle changes the preconditioner, not the system: CG around it
+// reaches the same 1e-12 in double, so the same bounds hold.
+TEST_P(Multigrid, SingleCyclePcgMatchesJacobiPcgAndEigen2d) {
+  Tank<2> t = small_2d();
+  expect_same_solution(backend(), t, single_cycle());
+}
+
+TEST_P(Multigrid, SingleCyclePcgMatchesJacobiPcgAndEigen3d) {
+  Tank<3> t = small_3d();
+  expect_same_solution(backend(), t, single_cycle());
+}
+
+// The float cycle is the double one to float round-off: each level adds
+// the rounding of its matrix values and of a few passes (relative 6e-8
+// each), amplified by no more than the cycle's own contraction; measured
+// 4e-8 of |z| on the mid-size tank, bounded here by 1e-5 (an error in an index
+// or a scale moves it by O(1)). It is symmetric and positive definite to
+// the same order, which is what CG needs of it.
+TEST_P(Multigrid, SingleCycleIsTheDoubleCycleToFloatRoundOff) {
+  const exec::Backend be = backend();
+  Tank<3> t = mid_3d();
+  const TankOn on(be, t);
+  const std::size_t n = t.rows();
+  ppe::MultigridPreconditioner mg_double(be), mg_single(be, single_cycle());
+  ASSERT_TRUE(mg_double.setup(on.a(), on.coords.cview(), t.dims));
+  ASSERT_TRUE(mg_single.setup(on.a(), on.coords.cview(), t.dims));
+  ASSERT_EQ(mg_double.levels().size(), mg_single.levels().size());
+  ASSERT_GE(mg_single.levels().size(), 3u);
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    const std::vector<double> x = random_vector(n, seed), y = random_vector(n, 100 + seed);
+    const std::vector<double> zd = apply_cycle(be, mg_double, x);
+    const std::vector<double> zs = apply_cycle(be, mg_single, x);
+    double diff = 0;
+    for (std::size_t i = 0; i < n; ++i) diff += (zs[i] - zd[i]) * (zs[i] - zd[i]);
+    const double rel = std::sqrt(diff / dot(zd, zd));
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", rel);
+    RecordProperty("relative_difference", text);
+    EXPECT_LT(rel, 1e-5) << "seed " << seed;
+    EXPECT_GT(rel, 0) << "the single cycle computed in double";
+    const std::vector<double> my = apply_cycle(be, mg_single, y);
+    EXPECT_LT(std::fabs(dot(zs, y) - dot(x, my)), 1e-5 * std::sqrt(dot(zs, zs) * dot(y, y)));
+    EXPECT_GT(dot(x, zs), 0);
+  }
+}
+
+// The float cycle costs CG no more than one extra iteration to 1e-8 (the
+// default tolerance) on the mid-size tank.
+TEST_P(Multigrid, SingleCycleTakesTheDoubleCyclesIterations) {
+  const exec::Backend be = backend();
+  Tank<3> t = mid_3d();
+  const TankOn on(be, t);
+  const std::size_t n = t.rows();
+  std::vector<int> iterations;
+  for (const ppe::MultigridOptions& o : {ppe::MultigridOptions{}, single_cycle()}) {
+    ppe::MultigridPreconditioner mg(be, o);
+    ASSERT_TRUE(mg.setup(on.a(), on.coords.cview(), t.dims));
+    ppe::PcgSolver pcg(be);
+    exec::Buffer<Real> x(be, n);
+    x.fill_zero();
+    const auto r = pcg.solve(on.a(), on.rhs.cview(), x.view(), mg, 1e-8, 5000);
+    ASSERT_TRUE(r.converged);
+    iterations.push_back(r.iterations);
+  }
+  EXPECT_LE(iterations[1], iterations[0] + 1)
+      << "double " << iterations[0] << ", single " << iterations[1];
 }
 
 // A search radius above the Laplacian's: the aggregation cells are rescaled

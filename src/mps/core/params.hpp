@@ -50,6 +50,10 @@ enum class Preconditioner {
   multigrid  ///< one aggregation-multigrid cycle per CG iteration (ppe/multigrid.hpp)
 };
 
+/// Type of the multigrid hierarchy and its cycle (ppe::CyclePrecision); the
+/// CG around it is in Real either way.
+enum class MultigridPrecision { single_precision, double_precision };
+
 enum class OutOfDomain { remove, error };
 
 struct SolverParams {
@@ -104,6 +108,7 @@ struct SolverParams {
   // pressure solve
   PpeSolver ppe_solver = PpeSolver::automatic;
   Preconditioner preconditioner = Preconditioner::multigrid;
+  MultigridPrecision multigrid_precision = MultigridPrecision::single_precision;
   Real ppe_tolerance = 1.0e-8;  ///< relative residual ||r|| / ||b||
   int ppe_max_iterations = 2000;
   int ppe_max_failures = 5;    ///< consecutive unconverged solves before the run stops

@@ -226,6 +226,13 @@ std::vector<P> ppe_params() {
           "preconditioner of the PPE solver: jacobi (diagonal), or multigrid (one cycle of "
           "aggregation multigrid per CG iteration, aggregates from the particles' cells: fewer "
           "iterations, growing far slower with the resolution; see docs/performance.md)"),
+      choice<Case, MultigridPrecision>(
+          "ppe.multigrid_precision", MPS_FIELD(solver.multigrid_precision),
+          {{"single", MultigridPrecision::single_precision},
+           {"double", MultigridPrecision::double_precision}},
+          "arithmetic of the multigrid cycle and its coarse matrices: single (float: the "
+          "cycle reads about a third fewer bytes) or double; the CG around it, and so the "
+          "tolerance the solution meets, stays in double (docs/performance.md)"),
       real<Case>("ppe.tolerance", MPS_FIELD(solver.ppe_tolerance), "",
                  "relative residual ||r|| / ||b|| at which the solve stops")
           .gt(0)

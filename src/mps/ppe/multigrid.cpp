@@ -4,6 +4,8 @@
 #include "mps/ppe/multigrid.hpp"
 
 #include <cstdint>
+#include <stdexcept>
+#include <type_traits>
 #include <utility>
 
 #include "mps/exec/algorithms.hpp"
@@ -12,7 +14,11 @@
 
 namespace mps::ppe {
 
-struct MultigridPreconditioner::Level {
+namespace mg_detail {
+
+/// One level of a hierarchy whose matrices and cycle vectors are of type T.
+template <class T>
+struct Level {
   explicit Level(exec::Backend b)
       : op(b),
         inv_diag(b),
@@ -30,13 +36,15 @@ struct MultigridPreconditioner::Level {
         work1(b),
         work2(b),
         res(b),
+        extra_rhs(b),
+        extra_x(b),
         inverse(b) {}
 
-  CsrView a;     ///< this level's matrix: the caller's on level 0, op otherwise
-  CsrMatrix op;  ///< Galerkin operator (levels >= 1)
+  BasicCsrView<T> a;     ///< this level's matrix: op on levels >= 1
+  BasicCsrMatrix<T> op;  ///< Galerkin operator (levels >= 1)
   exec::View<const CellCoord> coords;
   int dims[3] = {1, 1, 1};
-  exec::Buffer<Real> inv_diag;
+  exec::Buffer<T> inv_diag;
 
   // Aggregation into the next level (coarse_coords are the next level's coords).
   std::size_t coarse_rows = 0;
@@ -54,16 +62,28 @@ struct MultigridPreconditioner::Level {
 
   // Cycle arrays: this level's right-hand side and result (levels >= 1;
   // level 0 uses the caller's), and the work of its own cycle.
-  exec::Buffer<Real> rhs, solution, work1, work2, res;
-  exec::Buffer<Real> extra_rhs, extra_x;  ///< W-cycle: the further cycles' rhs and result
+  exec::Buffer<T> rhs, solution, work1, work2, res;
+  exec::Buffer<T> extra_rhs, extra_x;  ///< W-cycle: the further cycles' rhs and result
 
   // Coarsest level.
   bool coarsest = false;
   bool dense = false;
   DenseCholesky cholesky;
   std::vector<double> host_vector;
-  bool use_inverse = false;    ///< CoarsestSolve::device_inverse
-  exec::Buffer<Real> inverse;  ///< A^-1 of the coarsest level, n x n, on the backend
+  bool use_inverse = false;  ///< CoarsestSolve::device_inverse
+  exec::Buffer<T> inverse;   ///< A^-1 of the coarsest level, n x n, on the backend
+};
+
+}  // namespace mg_detail
+
+template <class T>
+struct MultigridPreconditioner::Hierarchy {
+  explicit Hierarchy(exec::Backend b) : values(b), rhs(b), out(b) {}
+  std::vector<std::unique_ptr<mg_detail::Level<T>>> levels;
+  std::size_t used = 0;  ///< levels of the current hierarchy
+  // Where T is not Real: level 0's values, and the cycle's right-hand side
+  // and result, converted from and to the CG's.
+  exec::Buffer<T> values, rhs, out;
 };
 
 namespace mg_detail {
@@ -72,26 +92,37 @@ constexpr int kSlots = 27;         // 3 x 3 x 3 neighbour cells
 constexpr int kCenterSlot = 13;    // offset (0, 0, 0)
 constexpr int kCoarseSweeps = 10;  // Jacobi sweeps on a coarsest level too large for Cholesky
 
-MPS_HD inline Real row_times(const CsrView& m, std::size_t i, const Real* x) {
-  return csr_row_dot(m, i, x);
+template <class T>
+MPS_HD inline T row_times(const BasicCsrView<T>& m, std::size_t i, const T* x) {
+  return csr_row_sum(m, i, [x](Index j) { return x[j]; });
 }
 
-Offset nonzeros(const CsrView& a) {
+template <class T>
+Offset nonzeros(const BasicCsrView<T>& a) {
   if (a.rows == 0) return 0;
   Offset nnz = 0;
   exec::copy_bytes(&nnz, a.row_ptr.data() + a.rows, sizeof(Offset));
   return nnz;
 }
 
-void inverse_diagonal(exec::Backend b, const CsrView& a, exec::View<Real> inv_diag) {
-  const CsrView m = a;
+template <class T>
+void inverse_diagonal(exec::Backend b, const BasicCsrView<T>& a, exec::View<T> inv_diag) {
+  const BasicCsrView<T> m = a;
   exec::parallel_for(
       b, "mg_setup_diagonal", m.rows, MPS_LAMBDA(std::size_t i) {
-        Real d = 0;
+        T d = 0;
         for (Offset k = m.row_ptr[i]; k < m.row_ptr[i + 1]; ++k)
           if (static_cast<std::size_t>(m.col[k]) == i) d += m.val[k];
-        inv_diag[i] = d != Real(0) ? Real(1) / d : Real(0);
+        inv_diag[i] = d != T(0) ? T(1) / d : T(0);
       });
+}
+
+/// out = in, converted (level 0's values and the cycle's vectors where the
+/// hierarchy's type is not the CG's).
+template <class From, class To>
+void convert(exec::Backend b, const char* label, exec::View<const From> in, exec::View<To> out) {
+  exec::parallel_for(
+      b, label, in.size(), MPS_LAMBDA(std::size_t i) { out[i] = static_cast<To>(in[i]); });
 }
 
 struct CoarseGrid {
@@ -117,7 +148,8 @@ int bit_width(std::uint32_t v) {
 /// Groups the rows of level L by coarse cell (coords >> shift). Returns the
 /// number of aggregates, or -1 if the coarse grid has too many cells for
 /// 32-bit keys.
-long long aggregate(exec::Backend b, MultigridPreconditioner::Level& L, int shift) {
+template <class T>
+long long aggregate(exec::Backend b, Level<T>& L, int shift) {
   const std::size_t n = L.a.rows;
   CoarseGrid g{{1, 1, 1}, shift};
   double cells = 1;
@@ -136,7 +168,7 @@ long long aggregate(exec::Backend b, MultigridPreconditioner::Level& L, int shif
   const exec::View<std::uint32_t> keys = L.keys.view();
   const exec::View<Index> rows = L.sorted_rows.view();
   const exec::View<const CellCoord> coords = L.coords;
-  const CsrView m = L.a;
+  const BasicCsrView<T> m = L.a;
   exec::parallel_for(
       b, "mg_setup_keys", n, MPS_LAMBDA(std::size_t i) {
         const bool coupled = m.row_ptr[i + 1] - m.row_ptr[i] > 1;
@@ -194,8 +226,8 @@ MPS_HD inline int slot_of(const CellCoord& ci, const CellCoord& cj) {
 /// Calls f(k, J) for each entry k of the fine rows of aggregate c whose
 /// column belongs to an aggregate J (rows in no aggregate are skipped): the
 /// couplings that the Galerkin count and fill both visit, in one order.
-template <class F>
-MPS_HD inline void for_each_coarse_coupling(const CsrView& m, exec::View<const Index> agg,
+template <class T, class F>
+MPS_HD inline void for_each_coarse_coupling(const BasicCsrView<T>& m, exec::View<const Index> agg,
                                             exec::View<const Index> rows,
                                             exec::View<const Index> member_ptr, std::size_t c,
                                             F& f) {
@@ -212,11 +244,12 @@ MPS_HD inline void for_each_coarse_coupling(const CsrView& m, exec::View<const I
 /// coarse row: the members' entries are summed in a fixed order into the
 /// 3^3 slots of the neighbouring coarse cells. Returns false if an entry
 /// couples cells more than one apart (the coords break the contract).
-bool galerkin(exec::Backend b, MultigridPreconditioner::Level& L, CsrMatrix& out) {
+template <class T>
+bool galerkin(exec::Backend b, Level<T>& L, BasicCsrMatrix<T>& out) {
   const std::size_t nc = L.coarse_rows;
   L.slot_mask.resize(nc);
   L.slot_counts.resize(nc);
-  const CsrView m = L.a;
+  const BasicCsrView<T> m = L.a;
   const exec::View<const Index> agg = L.agg.cview();
   const exec::View<const Index> rows = L.sorted_rows.cview();
   const exec::View<const Index> mp = L.member_ptr.cview();
@@ -251,9 +284,10 @@ bool galerkin(exec::Backend b, MultigridPreconditioner::Level& L, CsrMatrix& out
   out.val.resize(static_cast<std::size_t>(nnz));
   const exec::View<const Offset> row_ptr = out.row_ptr.cview();
   const exec::View<Index> col = out.col.view();
-  const exec::View<Real> val = out.val.view();
+  const exec::View<T> val = out.val.view();
   exec::parallel_for(
       b, "mg_setup_galerkin_fill", nc, MPS_LAMBDA(std::size_t c) {
+        // Summed in Real (double by default) whatever T is.
         Real sum[kSlots];
         Index which[kSlots];
         for (int s = 0; s < kSlots; ++s) {
@@ -270,20 +304,21 @@ bool galerkin(exec::Backend b, MultigridPreconditioner::Level& L, CsrMatrix& out
         // Diagonal first (as in the fine matrix), then the neighbours in slot order.
         Offset k = row_ptr[c];
         col[k] = static_cast<Index>(c);
-        val[k] = sum[kCenterSlot];
+        val[k] = static_cast<T>(sum[kCenterSlot]);
         ++k;
         const std::uint32_t bits = mask[c];
         for (int s = 0; s < kSlots; ++s) {
           if (s == kCenterSlot || ((bits >> s) & 1u) == 0) continue;
           col[k] = which[s];
-          val[k] = sum[s];
+          val[k] = static_cast<T>(sum[s]);
           ++k;
         }
       });
   return true;
 }
 
-void factor_coarsest(MultigridPreconditioner::Level& L, std::size_t dense_limit, bool use_inverse) {
+template <class T>
+void factor_coarsest(Level<T>& L, std::size_t dense_limit, bool use_inverse) {
   L.coarsest = true;
   L.dense = false;
   L.use_inverse = false;
@@ -294,9 +329,9 @@ void factor_coarsest(MultigridPreconditioner::Level& L, std::size_t dense_limit,
   exec::copy_bytes(row_ptr.data(), L.a.row_ptr.data(), (n + 1) * sizeof(Offset));
   const std::size_t nnz = static_cast<std::size_t>(row_ptr[n]);
   std::vector<Index> col(nnz);
-  std::vector<Real> val(nnz);
+  std::vector<T> val(nnz);
   exec::copy_bytes(col.data(), L.a.col.data(), nnz * sizeof(Index));
-  exec::copy_bytes(val.data(), L.a.val.data(), nnz * sizeof(Real));
+  exec::copy_bytes(val.data(), L.a.val.data(), nnz * sizeof(T));
   std::vector<double> dense(n * n, 0.0);
   for (std::size_t i = 0; i < n; ++i)
     for (Offset k = row_ptr[i]; k < row_ptr[i + 1]; ++k)
@@ -306,7 +341,8 @@ void factor_coarsest(MultigridPreconditioner::Level& L, std::size_t dense_limit,
   L.host_vector.resize(n);
   if (L.dense && use_inverse) {
     const std::vector<double> inv = L.cholesky.inverse();
-    std::vector<Real> values(inv.begin(), inv.end());
+    std::vector<T> values(inv.size());
+    for (std::size_t k = 0; k < inv.size(); ++k) values[k] = static_cast<T>(inv[k]);
     exec::assign_from_host(L.inverse, values);  // one copy per setup, not per visit
     L.use_inverse = true;
   }
@@ -314,36 +350,35 @@ void factor_coarsest(MultigridPreconditioner::Level& L, std::size_t dense_limit,
 
 /// out = A^-1 rhs with the coarsest level's inverse (n x n, symmetric):
 /// thread i sums column i, so a warp reads consecutive entries.
-void apply_inverse(exec::Backend b, std::size_t n, exec::View<const Real> inverse,
-                   exec::View<const Real> rhs, exec::View<Real> out) {
+template <class T>
+void apply_inverse(exec::Backend b, std::size_t n, exec::View<const T> inverse,
+                   exec::View<const T> rhs, exec::View<T> out) {
   exec::parallel_for(
       b, "pcg_mg_coarsest", n, MPS_LAMBDA(std::size_t i) {
-        Real s = 0;
+        T s = 0;
         for (std::size_t j = 0; j < n; ++j) s += inverse[j * n + i] * rhs[j];
         out[i] = s;
       });
 }
 
 /// x = w D^-1 b, and res = b - A x, in one pass (the first sweep from zero).
-void smooth_from_zero(exec::Backend b, const CsrView& a, exec::View<const Real> inv_diag, Real w,
-                      exec::View<const Real> rhs, exec::View<Real> x, exec::View<Real> res) {
-  const CsrView m = a;
+template <class T>
+void smooth_from_zero(exec::Backend b, const BasicCsrView<T>& a, exec::View<const T> inv_diag, T w,
+                      exec::View<const T> rhs, exec::View<T> x, exec::View<T> res) {
+  const BasicCsrView<T> m = a;
   exec::parallel_for(
       b, "pcg_mg_smooth_residual", m.rows, MPS_LAMBDA(std::size_t i) {
-        Real ax = 0;
-        for (Offset k = m.row_ptr[i]; k < m.row_ptr[i + 1]; ++k) {
-          const std::size_t j = static_cast<std::size_t>(m.col[k]);
-          ax += m.val[k] * (w * inv_diag[j] * rhs[j]);
-        }
+        const T ax = csr_row_sum(m, i, [&](Index j) { return w * inv_diag[j] * rhs[j]; });
         x[i] = w * inv_diag[i] * rhs[i];
         res[i] = rhs[i] - ax;
       });
 }
 
 /// y = x + w D^-1 (b - A x).
-void jacobi_sweep(exec::Backend b, const CsrView& a, exec::View<const Real> inv_diag, Real w,
-                  exec::View<const Real> rhs, exec::View<const Real> x, exec::View<Real> y) {
-  const CsrView m = a;
+template <class T>
+void jacobi_sweep(exec::Backend b, const BasicCsrView<T>& a, exec::View<const T> inv_diag, T w,
+                  exec::View<const T> rhs, exec::View<const T> x, exec::View<T> y) {
+  const BasicCsrView<T> m = a;
   exec::parallel_for(
       b, "pcg_mg_smooth", m.rows, MPS_LAMBDA(std::size_t i) {
         y[i] = x[i] + w * inv_diag[i] * (rhs[i] - row_times(m, i, x.data()));
@@ -351,28 +386,31 @@ void jacobi_sweep(exec::Backend b, const CsrView& a, exec::View<const Real> inv_
 }
 
 /// res = b - A x.
-void residual(exec::Backend b, const CsrView& a, exec::View<const Real> rhs,
-              exec::View<const Real> x, exec::View<Real> res) {
-  const CsrView m = a;
+template <class T>
+void residual(exec::Backend b, const BasicCsrView<T>& a, exec::View<const T> rhs,
+              exec::View<const T> x, exec::View<T> res) {
+  const BasicCsrView<T> m = a;
   exec::parallel_for(
       b, "pcg_mg_residual", m.rows,
       MPS_LAMBDA(std::size_t i) { res[i] = rhs[i] - row_times(m, i, x.data()); });
 }
 
 /// y += x.
-void add(exec::Backend b, exec::View<const Real> x, exec::View<Real> y) {
+template <class T>
+void add(exec::Backend b, exec::View<const T> x, exec::View<T> y) {
   exec::parallel_for(
       b, "pcg_mg_add", x.size(), MPS_LAMBDA(std::size_t i) { y[i] += x[i]; });
 }
 
 /// b_c[I] = sum of res over the members of aggregate I (P^T res), in member order.
-void restrict_residual(exec::Backend b, const MultigridPreconditioner::Level& L,
-                       exec::View<const Real> res, exec::View<Real> coarse_rhs) {
+template <class T>
+void restrict_residual(exec::Backend b, const Level<T>& L, exec::View<const T> res,
+                       exec::View<T> coarse_rhs) {
   const exec::View<const Index> rows = L.sorted_rows.cview();
   const exec::View<const Index> mp = L.member_ptr.cview();
   exec::parallel_for(
       b, "pcg_mg_restrict", L.coarse_rows, MPS_LAMBDA(std::size_t c) {
-        Real s = 0;
+        T s = 0;
         for (Index q = mp[c]; q < mp[c + 1]; ++q)
           s += res[static_cast<std::size_t>(rows[static_cast<std::size_t>(q)])];
         coarse_rhs[c] = s;
@@ -382,71 +420,64 @@ void restrict_residual(exec::Backend b, const MultigridPreconditioner::Level& L,
 /// The coarse correction x' = x + alpha P e and the first post-sweep of
 /// Jacobi on x', fused: A x' = (b - res) + alpha A P e, so
 ///   y = x' + w D^-1 (res - alpha A P e).
-void correct_and_smooth(exec::Backend b, const CsrView& a, exec::View<const Real> inv_diag,
-                        exec::View<const Index> agg, Real w, Real alpha,
-                        exec::View<const Real> coarse_x, exec::View<const Real> x,
-                        exec::View<const Real> res, exec::View<Real> y) {
-  const CsrView m = a;
+template <class T>
+void correct_and_smooth(exec::Backend b, const BasicCsrView<T>& a, exec::View<const T> inv_diag,
+                        exec::View<const Index> agg, T w, T alpha, exec::View<const T> coarse_x,
+                        exec::View<const T> x, exec::View<const T> res, exec::View<T> y) {
+  const BasicCsrView<T> m = a;
   exec::parallel_for(
       b, "pcg_mg_correct_smooth", m.rows, MPS_LAMBDA(std::size_t i) {
-        Real ape = 0;
-        for (Offset k = m.row_ptr[i]; k < m.row_ptr[i + 1]; ++k) {
-          const Index J = agg[static_cast<std::size_t>(m.col[k])];
-          if (J >= 0) ape += m.val[k] * coarse_x[static_cast<std::size_t>(J)];
-        }
+        const T ape = csr_row_sum(m, i, [&](Index j) {
+          const Index J = agg[j];
+          return J >= 0 ? coarse_x[J] : T(0);
+        });
         const Index I = agg[i];
-        const Real corrected = x[i] + (I >= 0 ? alpha * coarse_x[static_cast<std::size_t>(I)] : 0);
+        const T corrected = x[i] + (I >= 0 ? alpha * coarse_x[static_cast<std::size_t>(I)] : T(0));
         y[i] = corrected + w * inv_diag[i] * (res[i] - alpha * ape);
       });
 }
 
-}  // namespace mg_detail
-
-MultigridPreconditioner::MultigridPreconditioner(exec::Backend b, MultigridOptions o)
-    : backend_(b), options_(o) {}
-
-MultigridPreconditioner::~MultigridPreconditioner() = default;
-
-bool MultigridPreconditioner::setup(const CsrView& a, exec::View<const CellCoord> coords,
-                                    const int dims[3]) {
-  const exec::Backend b = backend_;
-  ready_ = false;
-  used_ = 0;
-  info_.clear();
-  CsrView current = a;
+/// Builds H's levels over a (level 0, already of type T). Returns false if
+/// a coupling breaks the aggregation contract.
+template <class T>
+bool setup_levels(exec::Backend b, const MultigridOptions& o,
+                  MultigridPreconditioner::Hierarchy<T>& h, const BasicCsrView<T>& a,
+                  exec::View<const CellCoord> coords, const int dims[3],
+                  std::vector<MultigridLevelInfo>& info) {
+  h.used = 0;
+  BasicCsrView<T> current = a;
   exec::View<const CellCoord> current_coords = coords;
   int current_dims[3] = {dims[0], dims[1], dims[2]};
   for (int l = 0;; ++l) {
-    if (levels_.size() <= static_cast<std::size_t>(l))
-      levels_.push_back(std::make_unique<Level>(b));
-    Level& L = *levels_[static_cast<std::size_t>(l)];
+    if (h.levels.size() <= static_cast<std::size_t>(l))
+      h.levels.push_back(std::make_unique<Level<T>>(b));
+    Level<T>& L = *h.levels[static_cast<std::size_t>(l)];
     L.a = current;
     L.coords = current_coords;
     for (int d = 0; d < 3; ++d) L.dims[d] = current_dims[d];
     L.coarsest = false;
     L.inv_diag.resize(L.a.rows);
-    mg_detail::inverse_diagonal(b, L.a, L.inv_diag.view());
-    info_.push_back({L.a.rows, mg_detail::nonzeros(L.a)});
-    used_ = static_cast<std::size_t>(l) + 1;
-    const bool last = L.a.rows <= options_.coarsest_rows || l + 1 >= options_.max_levels;
+    inverse_diagonal(b, L.a, L.inv_diag.view());
+    info.push_back({L.a.rows, nonzeros(L.a)});
+    h.used = static_cast<std::size_t>(l) + 1;
+    const bool last = L.a.rows <= o.coarsest_rows || l + 1 >= o.max_levels;
     long long nc = -1;
     // Level 0 aggregates are the cells themselves; every further level
     // merges 2^d of them.
-    if (!last) nc = mg_detail::aggregate(b, L, l == 0 ? 0 : 1);
+    if (!last) nc = aggregate(b, L, l == 0 ? 0 : 1);
     // Stop where coarsening stalls (no coupled rows, or too little reduction).
     if (last || nc <= 0 || static_cast<double>(nc) > 0.9 * static_cast<double>(L.a.rows)) {
       const bool inverse =
-          options_.coarsest_solve == CoarsestSolve::device_inverse ||
-          (options_.coarsest_solve == CoarsestSolve::automatic && b == exec::Backend::cuda);
-      mg_detail::factor_coarsest(L, options_.dense_limit, inverse);
+          o.coarsest_solve == CoarsestSolve::device_inverse ||
+          (o.coarsest_solve == CoarsestSolve::automatic && b == exec::Backend::cuda);
+      factor_coarsest(L, o.dense_limit, inverse);
       break;
     }
-    if (levels_.size() <= static_cast<std::size_t>(l) + 1)
-      levels_.push_back(std::make_unique<Level>(b));
-    Level& C = *levels_[static_cast<std::size_t>(l) + 1];
-    if (!mg_detail::galerkin(b, L, C.op)) {
-      used_ = 0;
-      info_.clear();
+    if (h.levels.size() <= static_cast<std::size_t>(l) + 1)
+      h.levels.push_back(std::make_unique<Level<T>>(b));
+    Level<T>& C = *h.levels[static_cast<std::size_t>(l) + 1];
+    if (!galerkin(b, L, C.op)) {
+      h.used = 0;
       return false;
     }
     L.rhs.resize(L.a.rows);
@@ -458,107 +489,175 @@ bool MultigridPreconditioner::setup(const CsrView& a, exec::View<const CellCoord
     current_coords = L.coarse_coords.cview();
     for (int d = 0; d < 3; ++d) current_dims[d] = L.coarse_dims[d];
   }
-  Level& last = *levels_[used_ - 1];
+  Level<T>& last = *h.levels[h.used - 1];
   last.rhs.resize(last.a.rows);
   last.solution.resize(last.a.rows);
   last.work1.resize(last.a.rows);
   last.work2.resize(last.a.rows);
-  ready_ = true;
   return true;
 }
 
-CsrView MultigridPreconditioner::matrix(std::size_t l) const {
-  return levels_.at(l)->a;
-}
-
-exec::View<const Index> MultigridPreconditioner::aggregates(std::size_t l) const {
-  return levels_.at(l)->agg.cview();
-}
-
-void MultigridPreconditioner::apply(exec::View<const Real> r, exec::View<Real> z) {
-  cycle(0, r, z);
-}
-
-void MultigridPreconditioner::cycle(std::size_t l, exec::View<const Real> rhs,
-                                    exec::View<Real> out) {
-  const exec::Backend b = backend_;
-  Level& L = *levels_[l];
-  const Real w = options_.jacobi_weight;
-  const exec::View<const Real> dinv = L.inv_diag.cview();
+/// out = (cycle of level l) rhs.
+template <class T>
+void cycle(exec::Backend b, const MultigridOptions& o, MultigridPreconditioner::Hierarchy<T>& h,
+           std::size_t l, exec::View<const T> rhs, exec::View<T> out) {
+  Level<T>& L = *h.levels[l];
+  const T w = static_cast<T>(o.jacobi_weight);
+  const exec::View<const T> dinv = L.inv_diag.cview();
   const std::size_t n = L.a.rows;
   if (L.coarsest) {
     if (L.dense && L.use_inverse) {
-      mg_detail::apply_inverse(b, n, L.inverse.cview(), rhs, out);
+      apply_inverse(b, n, L.inverse.cview(), rhs, out);
       return;
     }
     if (L.dense) {
       exec::ScopedTimer timer(b, "pcg_mg_coarsest", n);
       std::vector<double>& v = L.host_vector;
-      if constexpr (sizeof(Real) == sizeof(double)) {
+      if constexpr (sizeof(T) == sizeof(double)) {
         exec::copy_bytes(v.data(), rhs.data(), n * sizeof(double));
         L.cholesky.solve(v);
         exec::copy_bytes(out.data(), v.data(), n * sizeof(double));
       } else {
-        std::vector<Real> t(n);
-        exec::copy_bytes(t.data(), rhs.data(), n * sizeof(Real));
+        std::vector<T> t(n);
+        exec::copy_bytes(t.data(), rhs.data(), n * sizeof(T));
         for (std::size_t i = 0; i < n; ++i) v[i] = t[i];
         L.cholesky.solve(v);
-        for (std::size_t i = 0; i < n; ++i) t[i] = static_cast<Real>(v[i]);
-        exec::copy_bytes(out.data(), t.data(), n * sizeof(Real));
+        for (std::size_t i = 0; i < n; ++i) t[i] = static_cast<T>(v[i]);
+        exec::copy_bytes(out.data(), t.data(), n * sizeof(T));
       }
       return;
     }
     // Too large for a dense factor: a fixed number of Jacobi sweeps from
     // zero, a symmetric positive polynomial in D^-1 A.
-    exec::View<Real> x = L.work1.view(), y = L.work2.view();
-    mg_detail::smooth_from_zero(b, L.a, dinv, w, rhs, x, y);  // y: residual, unused
-    for (int s = 1; s < mg_detail::kCoarseSweeps; ++s) {
-      mg_detail::jacobi_sweep(b, L.a, dinv, w, rhs, x, s + 1 == mg_detail::kCoarseSweeps ? out : y);
+    exec::View<T> x = L.work1.view(), y = L.work2.view();
+    smooth_from_zero(b, L.a, dinv, w, rhs, x, y);  // y: residual, unused
+    for (int s = 1; s < kCoarseSweeps; ++s) {
+      jacobi_sweep<T>(b, L.a, dinv, w, rhs, x, s + 1 == kCoarseSweeps ? out : y);
       std::swap(x, y);
     }
     return;
   }
-  Level& C = *levels_[l + 1];
-  const int sweeps = options_.sweeps < 1 ? 1 : options_.sweeps;
-  exec::View<Real> x = L.work1.view(), y = L.work2.view();
-  const exec::View<Real> res = L.res.view();
-  if (sweeps == 1) {
-    mg_detail::smooth_from_zero(b, L.a, dinv, w, rhs, x, res);
-  } else {
-    mg_detail::smooth_from_zero(b, L.a, dinv, w, rhs, x, res);
+  Level<T>& C = *h.levels[l + 1];
+  const int sweeps = o.sweeps < 1 ? 1 : o.sweeps;
+  exec::View<T> x = L.work1.view(), y = L.work2.view();
+  const exec::View<T> res = L.res.view();
+  smooth_from_zero(b, L.a, dinv, w, rhs, x, res);
+  if (sweeps > 1) {
     for (int s = 1; s < sweeps; ++s) {
-      mg_detail::jacobi_sweep(b, L.a, dinv, w, rhs, x, y);
+      jacobi_sweep<T>(b, L.a, dinv, w, rhs, x, y);
       std::swap(x, y);
     }
-    mg_detail::residual(b, L.a, rhs, x, res);
+    residual<T>(b, L.a, rhs, x, res);
   }
-  mg_detail::restrict_residual(b, L, res, C.rhs.view());
+  restrict_residual<T>(b, L, res, C.rhs.view());
   // The coarse cycle's result goes to a buffer that cycle does not work in.
-  const exec::View<Real> coarse_x = C.solution.view();
-  cycle(l + 1, C.rhs.cview(), coarse_x);
-  if (options_.coarse_cycles > 1 && !C.coarsest) {
+  const exec::View<T> coarse_x = C.solution.view();
+  cycle<T>(b, o, h, l + 1, C.rhs.cview(), coarse_x);
+  if (o.coarse_cycles > 1 && !C.coarsest) {
     // W-cycle: further coarse cycles on the coarse residual (a polynomial
     // in the coarse cycle, symmetric like it).
     C.extra_rhs.resize(C.a.rows);
     C.extra_x.resize(C.a.rows);
-    for (int k = 1; k < options_.coarse_cycles; ++k) {
-      mg_detail::residual(b, C.a, C.rhs.cview(), coarse_x, C.extra_rhs.view());
-      cycle(l + 1, C.extra_rhs.cview(), C.extra_x.view());
-      mg_detail::add(b, C.extra_x.cview(), coarse_x);
+    for (int k = 1; k < o.coarse_cycles; ++k) {
+      residual<T>(b, C.a, C.rhs.cview(), coarse_x, C.extra_rhs.view());
+      cycle<T>(b, o, h, l + 1, C.extra_rhs.cview(), C.extra_x.view());
+      add<T>(b, C.extra_x.cview(), coarse_x);
     }
   }
+  const T alpha = static_cast<T>(o.coarse_scaling);
   if (sweeps == 1) {
-    mg_detail::correct_and_smooth(b, L.a, dinv, L.agg.cview(), w, options_.coarse_scaling, coarse_x,
-                                  x, res, out);
+    correct_and_smooth<T>(b, L.a, dinv, L.agg.cview(), w, alpha, coarse_x, x, res, out);
     return;
   }
-  mg_detail::correct_and_smooth(b, L.a, dinv, L.agg.cview(), w, options_.coarse_scaling, coarse_x,
-                                x, res, y);
+  correct_and_smooth<T>(b, L.a, dinv, L.agg.cview(), w, alpha, coarse_x, x, res, y);
   std::swap(x, y);
   for (int s = 1; s < sweeps; ++s) {
-    mg_detail::jacobi_sweep(b, L.a, dinv, w, rhs, x, s + 1 == sweeps ? out : y);
+    jacobi_sweep<T>(b, L.a, dinv, w, rhs, x, s + 1 == sweeps ? out : y);
     std::swap(x, y);
   }
+}
+
+/// Sets up h for the CG's matrix a: level 0 is a itself where T is Real,
+/// and a copy of its values in T otherwise (the CG's rows and columns).
+template <class T>
+bool setup_for(exec::Backend b, const MultigridOptions& o,
+               std::unique_ptr<MultigridPreconditioner::Hierarchy<T>>& h, const CsrView& a,
+               exec::View<const CellCoord> coords, const int dims[3],
+               std::vector<MultigridLevelInfo>& info) {
+  if (!h) h = std::make_unique<MultigridPreconditioner::Hierarchy<T>>(b);
+  if constexpr (std::is_same_v<T, Real>) {
+    return setup_levels<T>(b, o, *h, a, coords, dims, info);
+  } else {
+    const std::size_t nnz = static_cast<std::size_t>(nonzeros(a));
+    h->values.resize(nnz);
+    convert<Real, T>(b, "mg_setup_values", exec::View<const Real>{a.val.data(), nnz},
+                     h->values.view());
+    h->rhs.resize(a.rows);
+    h->out.resize(a.rows);
+    const BasicCsrView<T> a0{a.row_ptr, a.col, h->values.cview(), a.rows};
+    return setup_levels<T>(b, o, *h, a0, coords, dims, info);
+  }
+}
+
+template <class T>
+void apply_for(exec::Backend b, const MultigridOptions& o,
+               MultigridPreconditioner::Hierarchy<T>& h, exec::View<const Real> r,
+               exec::View<Real> z) {
+  if constexpr (std::is_same_v<T, Real>) {
+    cycle<T>(b, o, h, 0, r, z);
+  } else {
+    convert<Real, T>(b, "pcg_mg_convert", r, h.rhs.view());
+    cycle<T>(b, o, h, 0, h.rhs.cview(), h.out.view());
+    convert<T, Real>(b, "pcg_mg_convert", h.out.cview(), z);
+  }
+}
+
+/// Level l's matrix, where the hierarchy's type is Real.
+template <class T>
+CsrView real_matrix(const MultigridPreconditioner::Hierarchy<T>* h, std::size_t l) {
+  if constexpr (std::is_same_v<T, Real>) {
+    if (h != nullptr) return h->levels.at(l)->a;
+  }
+  throw std::logic_error("MultigridPreconditioner::matrix: no hierarchy of the CG's precision");
+}
+
+}  // namespace mg_detail
+
+MultigridPreconditioner::MultigridPreconditioner(exec::Backend b, MultigridOptions o)
+    : backend_(b), options_(o) {}
+
+MultigridPreconditioner::~MultigridPreconditioner() = default;
+
+bool MultigridPreconditioner::setup(const CsrView& a, exec::View<const CellCoord> coords,
+                                    const int dims[3]) {
+  ready_ = false;
+  info_.clear();
+  const bool ok =
+      options_.precision == CyclePrecision::single_precision
+          ? mg_detail::setup_for<float>(backend_, options_, single_, a, coords, dims, info_)
+          : mg_detail::setup_for<double>(backend_, options_, double_, a, coords, dims, info_);
+  if (!ok) info_.clear();
+  ready_ = ok;
+  return ok;
+}
+
+CsrView MultigridPreconditioner::matrix(std::size_t l) const {
+  return options_.precision == CyclePrecision::single_precision
+             ? mg_detail::real_matrix(single_.get(), l)
+             : mg_detail::real_matrix(double_.get(), l);
+}
+
+exec::View<const Index> MultigridPreconditioner::aggregates(std::size_t l) const {
+  if (options_.precision == CyclePrecision::single_precision)
+    return single_->levels.at(l)->agg.cview();
+  return double_->levels.at(l)->agg.cview();
+}
+
+void MultigridPreconditioner::apply(exec::View<const Real> r, exec::View<Real> z) {
+  if (options_.precision == CyclePrecision::single_precision)
+    mg_detail::apply_for<float>(backend_, options_, *single_, r, z);
+  else
+    mg_detail::apply_for<double>(backend_, options_, *double_, r, z);
 }
 
 }  // namespace mps::ppe

@@ -43,6 +43,19 @@
 
 namespace mps::ppe {
 
+/// The type of the hierarchy's matrices and of the cycle's arithmetic. The
+/// cycle reads every level's matrix twice per CG iteration (the smoothing
+/// before and after the coarse correction) and is bound by those bytes:
+/// single precision halves the values' share (12 -> 8 B per nonzero with
+/// the 4-byte column) and the vectors'. The CG around it stays in Real, so
+/// the solution's accuracy is the tolerance's; the single cycle is a fixed
+/// linear operator symmetric to float round-off, which CG tolerates (see
+/// docs/performance.md, "Single-precision cycle").
+enum class CyclePrecision {
+  single_precision,
+  double_precision,
+};
+
 /// How a visit of the coarsest level applies its dense Cholesky factor.
 enum class CoarsestSolve {
   automatic,        ///< triangular_host on the host backend, device_inverse on CUDA
@@ -68,6 +81,7 @@ struct MultigridOptions {
   std::size_t coarsest_rows = 256;  ///< stop coarsening at or below this many rows
   std::size_t dense_limit = 2048;   ///< largest coarsest level solved by dense Cholesky
   CoarsestSolve coarsest_solve = CoarsestSolve::automatic;
+  CyclePrecision precision = CyclePrecision::double_precision;
   int max_levels = 20;
 };
 
@@ -95,19 +109,21 @@ class MultigridPreconditioner {
   const std::vector<MultigridLevelInfo>& levels() const { return info_; }
   const MultigridOptions& options() const { return options_; }
   /// Level l's matrix (l = 0: the one given to setup) and, for every level
-  /// but the coarsest, its row -> aggregate map (-1: no aggregate). For tests.
+  /// but the coarsest, its row -> aggregate map (-1: no aggregate). For
+  /// tests; matrix() needs the double_precision hierarchy.
   CsrView matrix(std::size_t l) const;
   exec::View<const Index> aggregates(std::size_t l) const;
 
-  struct Level;
+  template <class T>
+  struct Hierarchy;
 
  private:
-  void cycle(std::size_t l, exec::View<const Real> b, exec::View<Real> x);
-
   exec::Backend backend_;
   MultigridOptions options_;
-  std::vector<std::unique_ptr<Level>> levels_;  ///< kept between setups for their buffers
-  std::size_t used_ = 0;                        ///< levels of the current hierarchy
+  // One of the two is used, after options_.precision; each keeps its
+  // levels' buffers between setups.
+  std::unique_ptr<Hierarchy<float>> single_;
+  std::unique_ptr<Hierarchy<double>> double_;
   std::vector<MultigridLevelInfo> info_;
   bool ready_ = false;
 };

@@ -13,11 +13,24 @@ void zero_pressure(exec::Backend b, ParticleView<D> p) {
       b, "pressure_zero", p.n, MPS_LAMBDA(std::size_t i) { p.pressure[i] = 0; });
 }
 
+MultigridOptions multigrid_options(const SolverParams& params) {
+  MultigridOptions o;
+  o.precision = params.multigrid_precision == MultigridPrecision::single_precision
+                    ? CyclePrecision::single_precision
+                    : CyclePrecision::double_precision;
+  return o;
+}
+
 }  // namespace detail
 
 template <int D>
 PressureSolver<D>::PressureSolver(exec::Backend b, const SolverParams& params)
-    : params_(params), backend_(b), system_(b), pcg_(b), multigrid_(b), cell_coords_(b) {}
+    : params_(params),
+      backend_(b),
+      system_(b),
+      pcg_(b),
+      multigrid_(b, detail::multigrid_options(params)),
+      cell_coords_(b) {}
 
 template <int D>
 void PressureSolver<D>::assemble(ParticleView<D> p, NeighborList nl, const SchemeConstants& c,
