@@ -31,6 +31,8 @@ struct Level {
         member_ptr(b),
         slot_mask(b),
         slot_counts(b),
+        slot_sums(b),
+        slot_columns(b),
         rhs(b),
         solution(b),
         work1(b),
@@ -59,6 +61,8 @@ struct Level {
   exec::Buffer<std::uint32_t>
       slot_mask;  ///< Galerkin: which of the 3^3 neighbour cells a row couples to
   exec::Buffer<Index> slot_counts;
+  exec::Buffer<Real> slot_sums;      ///< Galerkin: the 3^3 slots' sums of each coarse row
+  exec::Buffer<Index> slot_columns;  ///< Galerkin: the coarse column of each slot
 
   // Cycle arrays: this level's right-hand side and result (levels >= 1;
   // level 0 uses the caller's), and the work of its own cycle.
@@ -242,13 +246,17 @@ MPS_HD inline void for_each_coarse_coupling(const BasicCsrView<T>& m, exec::View
 
 /// A_c = P^T A P into `out` (the next level's operator), coarse row by
 /// coarse row: the members' entries are summed in a fixed order into the
-/// 3^3 slots of the neighbouring coarse cells. Returns false if an entry
-/// couples cells more than one apart (the coords break the contract).
+/// 3^3 slots of the neighbouring coarse cells, in one walk of the fine rows
+/// (the sums kept per slot until the scan has placed each coarse row), then
+/// compacted. Returns false if an entry couples cells more than one apart
+/// (the coords break the contract).
 template <class T>
 bool galerkin(exec::Backend b, Level<T>& L, BasicCsrMatrix<T>& out) {
   const std::size_t nc = L.coarse_rows;
   L.slot_mask.resize(nc);
   L.slot_counts.resize(nc);
+  L.slot_sums.resize(nc * kSlots);
+  L.slot_columns.resize(nc * kSlots);
   const BasicCsrView<T> m = L.a;
   const exec::View<const Index> agg = L.agg.cview();
   const exec::View<const Index> rows = L.sorted_rows.cview();
@@ -256,21 +264,37 @@ bool galerkin(exec::Backend b, Level<T>& L, BasicCsrMatrix<T>& out) {
   const exec::View<const CellCoord> cc = L.coarse_coords.cview();
   const exec::View<std::uint32_t> mask = L.slot_mask.view();
   const exec::View<Index> counts = L.slot_counts.view();
+  const exec::View<Real> sums = L.slot_sums.view();
+  const exec::View<Index> columns = L.slot_columns.view();
   const long long far = exec::reduce_sum<long long>(
-      b, "mg_setup_galerkin_count", nc, MPS_LAMBDA(std::size_t c) {
+      b, "mg_setup_galerkin_sum", nc, MPS_LAMBDA(std::size_t c) {
+        // Summed in Real (double by default) whatever T is.
+        Real sum[kSlots];
+        Index which[kSlots];
+        for (int s = 0; s < kSlots; ++s) {
+          sum[s] = 0;
+          which[s] = -1;
+        }
         std::uint32_t bits = 0;
         long long bad = 0;
         const CellCoord ci = cc[c];
-        auto mark = [&](Offset, Index J) {
+        auto add = [&](Offset k, Index J) {
           const int s = slot_of(ci, cc[static_cast<std::size_t>(J)]);
-          if (s < 0)
+          if (s < 0) {
             ++bad;
-          else
-            bits |= 1u << s;
+            return;
+          }
+          sum[s] += m.val[k];
+          which[s] = J;
+          bits |= 1u << s;
         };
-        for_each_coarse_coupling(m, agg, rows, mp, c, mark);
+        for_each_coarse_coupling(m, agg, rows, mp, c, add);
         Index count = 0;
-        for (int s = 0; s < kSlots; ++s) count += (bits >> s) & 1u;
+        for (int s = 0; s < kSlots; ++s) {
+          count += (bits >> s) & 1u;
+          sums[c * kSlots + static_cast<std::size_t>(s)] = sum[s];
+          columns[c * kSlots + static_cast<std::size_t>(s)] = which[s];
+        }
         mask[c] = bits;
         counts[c] = count;
         return bad;
@@ -287,30 +311,17 @@ bool galerkin(exec::Backend b, Level<T>& L, BasicCsrMatrix<T>& out) {
   const exec::View<T> val = out.val.view();
   exec::parallel_for(
       b, "mg_setup_galerkin_fill", nc, MPS_LAMBDA(std::size_t c) {
-        // Summed in Real (double by default) whatever T is.
-        Real sum[kSlots];
-        Index which[kSlots];
-        for (int s = 0; s < kSlots; ++s) {
-          sum[s] = 0;
-          which[s] = -1;
-        }
-        const CellCoord ci = cc[c];
-        auto add = [&](Offset k, Index J) {
-          const int s = slot_of(ci, cc[static_cast<std::size_t>(J)]);
-          sum[s] += m.val[k];
-          which[s] = J;
-        };
-        for_each_coarse_coupling(m, agg, rows, mp, c, add);
+        const std::size_t base = c * kSlots;
         // Diagonal first (as in the fine matrix), then the neighbours in slot order.
         Offset k = row_ptr[c];
         col[k] = static_cast<Index>(c);
-        val[k] = static_cast<T>(sum[kCenterSlot]);
+        val[k] = static_cast<T>(sums[base + kCenterSlot]);
         ++k;
         const std::uint32_t bits = mask[c];
         for (int s = 0; s < kSlots; ++s) {
           if (s == kCenterSlot || ((bits >> s) & 1u) == 0) continue;
-          col[k] = which[s];
-          val[k] = static_cast<T>(sum[s]);
+          col[k] = columns[base + static_cast<std::size_t>(s)];
+          val[k] = static_cast<T>(sums[base + static_cast<std::size_t>(s)]);
           ++k;
         }
       });
