@@ -27,6 +27,7 @@
 #include "mps/kernels/laplacian.hpp"
 #include "mps/kernels/lattice.hpp"
 #include "mps/kernels/pnd.hpp"
+#include "mps/kernels/pnd_rate.hpp"
 #include "mps/kernels/source_term.hpp"
 #include "mps/kernels/surface_tension_kondo2007.hpp"
 #include "mps/kernels/weight.hpp"
@@ -237,6 +238,91 @@ TEST(SourceTerm, TanakaMasunagaDivergenceAndPndTerms) {
   EXPECT_NEAR(kernels::tanaka_masunaga2010_source(0.0, 6.5 * 1.01, 6.5, 1e-3, 0.05), 500.0,
               1e-9 * 500.0);
   EXPECT_GT(kernels::tanaka_masunaga2010_source(-1.0, 6.6, 6.5, 1e-3, 0.01), 0.0);
+}
+
+// khayyer_gotoh2009 (HS): Dn/Dt of a lattice in the uniform strain
+// u = eps r (div u = d eps). Each pair stretches as r(t) = r (1 + eps t), so
+// the exact derivative of the PND sum is sum_j w'(r) r eps = -eps sum_j re/r
+// = -eps (n0 + N) (N pairs inside re): the functor must give it to
+// round-off. The continuum's Dn/Dt = -n div u = -d eps n0 is the lattice
+// value only as re grows: (n0 + N)/(d n0) = 1.417 in 2D at re = 2.1 (1.073
+// in 3D), 1.034 at 20.1. Compression (eps < 0) must give a positive source.
+template <int D>
+double lattice_pnd_rate(double re, double eps, double& n0, int& pairs) {
+  const auto offsets = lattice_offsets<D>(re, 0.0, 1);
+  std::vector<Vec<D>> vel;
+  for (const auto& r : offsets) vel.push_back(eps * r);
+  kernels::PndRateSum<D> rate{re, exec::View<const Vec<D>>{vel.data(), vel.size()}, Vec<D>::zero()};
+  n0 = 0;
+  for (std::size_t k = 0; k < offsets.size(); ++k) {
+    const double w = kernels::weight_inside(std::sqrt(norm2(offsets[k])), Real(re));
+    rate(static_cast<Index>(k), offsets[k], norm2(offsets[k]), w);
+    n0 += w;
+  }
+  pairs = static_cast<int>(offsets.size());
+  return rate.rate;
+}
+
+TEST(SourceTerm, KhayyerGotohRateOfUniformStrain) {
+  for (double eps : {-3.0, 2.0}) {
+    double n0 = 0;
+    int pairs = 0;
+    const double rate = lattice_pnd_rate<2>(2.1, eps, n0, pairs);
+    EXPECT_EQ(pairs, 12);
+    EXPECT_NEAR(n0, kernels::lattice_constants(2, 2.1).n0, 1e-12);
+    EXPECT_NEAR(rate, -eps * (n0 + pairs), 1e-12 * std::fabs(eps) * (n0 + pairs));
+    EXPECT_NEAR(rate / (-2 * eps * n0), 1.4175, 1e-4);
+    // the sign: compression is a pressure peak, an expansion a trough
+    const double b = kernels::khayyer_gotoh2009_source(rate, n0, 1e-3);
+    EXPECT_EQ(b > 0, eps < 0) << "eps " << eps;
+    EXPECT_NEAR(b, rate / (n0 * 1e-3), 1e-12 * std::fabs(b));
+  }
+  // The same against a finite difference of the PND of the strained lattice
+  // (central, step h: error of order (eps h)^2 = 1e-8 of the rate).
+  for (double re : {2.1, 3.1}) {
+    const double eps = -2.0, h = 5e-5;
+    double n0 = 0;
+    int pairs = 0;
+    const double rate = lattice_pnd_rate<3>(re, eps, n0, pairs);
+    double plus = 0, minus = 0;
+    for (const auto& r : lattice_offsets<3>(re, 0.0, 1)) {
+      plus += kernels::weight(norm(r) * (1 + eps * h), re);
+      minus += kernels::weight(norm(r) * (1 - eps * h), re);
+    }
+    EXPECT_NEAR(rate, (plus - minus) / (2 * h), 1e-6 * std::fabs(rate)) << "re " << re;
+  }
+  // towards the continuum's -d eps n0 as the support widens
+  double previous = 2;
+  for (double re : {2.1, 3.1, 10.1, 20.1}) {
+    double n0 = 0;
+    int pairs = 0;
+    const double ratio = lattice_pnd_rate<2>(re, 1.0, n0, pairs) / (-2 * n0);
+    EXPECT_LT(ratio, previous) << "re " << re;
+    EXPECT_GT(ratio, 1.0) << "re " << re;
+    previous = ratio;
+  }
+  EXPECT_LT(previous, 1.04);
+}
+
+// khayyer_gotoh2011 (ECS): with n^k = n0 both error-compensating terms
+// vanish and it is HS, whatever Dn^k/Dt; a compressed PND (n^k > n0) that
+// is still being compressed adds to the source (more pressure), an expanded
+// one that is still expanding takes from it; the terms are the paper's
+// |e| Dn^k/Dt + |Dn^k/Dt| e, e = (n^k - n0)/n0.
+TEST(SourceTerm, KhayyerGotohErrorCompensation) {
+  const double n0 = 6.54, dt = 1e-3;
+  for (double rate : {-40.0, 0.0, 25.0})
+    for (double rate_k : {-30.0, 0.0, 15.0})
+      EXPECT_EQ(kernels::khayyer_gotoh2011_source(rate, rate_k, n0, n0, dt),
+                kernels::khayyer_gotoh2009_source(rate, n0, dt));
+  const double hs = kernels::khayyer_gotoh2009_source(10.0, n0, dt);
+  EXPECT_GT(kernels::khayyer_gotoh2011_source(10.0, 20.0, 1.02 * n0, n0, dt), hs);
+  EXPECT_LT(kernels::khayyer_gotoh2011_source(10.0, -20.0, 0.98 * n0, n0, dt), hs);
+  const double e = 0.02, rk = 20.0;
+  EXPECT_NEAR(kernels::khayyer_gotoh2011_source(10.0, rk, (1 + e) * n0, n0, dt),
+              (10.0 + e * rk + rk * e) / (n0 * dt), 1e-9 * hs);
+  // a PND that has drifted but no longer moves is left to HS (beta = 0)
+  EXPECT_NEAR(kernels::khayyer_gotoh2011_source(10.0, 0.0, (1 + e) * n0, n0, dt), hs, 1e-9 * hs);
 }
 
 // in_physical_time: for a PND history sampled from a smooth n(t) the source
@@ -452,6 +538,42 @@ TEST_P(KernelsOnBackend, PndOfPerfectLatticeIsLatticeN0) {
   expect_lattice_pnd<2>(backend(), 2.1);
   expect_lattice_pnd<2>(backend(), 3.1);
   expect_lattice_pnd<3>(backend(), 2.1);
+}
+
+// ops::compute_pnd_rate (the HS source's Dn/Dt) on a perfect lattice in the
+// uniform strain u = eps r: -eps (n0 + N) at every interior particle (see
+// SourceTerm.KhayyerGotohRateOfUniformStrain; independent of l0), to the
+// round-off of expect_lattice_pnd's sums times |eps| (re/r <= 3.1 per pair).
+template <int D>
+void expect_lattice_pnd_rate(exec::Backend b, double re, double eps) {
+  const Real l0 = 0.01;
+  const int m = 6;
+  ParticleSet<D> host = lattice_particles<D>(m, l0, 0.0, 1);
+  for (std::size_t i = 0; i < host.size(); ++i) host.vel.data()[i] = eps * host.pos.data()[i];
+  ParticleSet<D> p(b);
+  p.copy_from(host);
+  NeighborSearch<D> nb(b);
+  nb.update(p, Real(re) * l0, false);
+  exec::Buffer<Real> out(b, p.size());
+  ops::compute_pnd_rate<D>(b, p.view(), nb.list(), Real(re) * l0, out.view());
+  const std::vector<Real> rate = exec::to_host_vector(out);
+  const double n0 = kernels::lattice_constants(D, re).n0;
+  const double pairs = double(lattice_offsets<D>(re, 0.0, 1).size());
+  const double want = -eps * (n0 + pairs);
+  int checked = 0;
+  for (std::size_t i = 0; i < host.size(); ++i) {
+    if (!interior<D>(host.pos.data()[i], m, l0, re)) continue;
+    EXPECT_NEAR(rate[i], want, 1e-12 * std::fabs(want))
+        << "D " << D << " re " << re << " particle " << i;
+    ++checked;
+  }
+  EXPECT_GT(checked, 0);
+}
+
+TEST_P(KernelsOnBackend, PndRateOfUniformStrain) {
+  expect_lattice_pnd_rate<2>(backend(), 2.1, -3.0);
+  expect_lattice_pnd_rate<2>(backend(), 2.1, 2.0);
+  expect_lattice_pnd_rate<3>(backend(), 2.1, -3.0);
 }
 
 /// <lap phi> at the particles, through ops::explicit_acceleration with

@@ -41,6 +41,10 @@ const char* source_term_name(SourceTerm t) {
       return "kondo_koshizuka2011";
     case SourceTerm::tanaka_masunaga2010:
       return "tanaka_masunaga2010";
+    case SourceTerm::khayyer_gotoh2009:
+      return "khayyer_gotoh2009";
+    case SourceTerm::khayyer_gotoh2011:
+      return "khayyer_gotoh2011";
   }
   return "?";
 }

@@ -11,7 +11,9 @@ namespace mps {
 enum class SourceTerm {
   standard,             ///< Koshizuka & Oka 1996, with relaxation and compressibility
   kondo_koshizuka2011,  ///< Kondo & Koshizuka, IJNMF 65 (2011) 638, eq. (4) of the paper
-  tanaka_masunaga2010   ///< Tanaka & Masunaga, JCP 229 (2010) 4279: velocity divergence + PND
+  tanaka_masunaga2010,  ///< Tanaka & Masunaga, JCP 229 (2010) 4279: velocity divergence + PND
+  khayyer_gotoh2009,    ///< Khayyer & Gotoh, Coastal Eng. 56 (2009) 419: higher-order source (HS)
+  khayyer_gotoh2011     ///< Khayyer & Gotoh, JCP 230 (2011) 3093: HS + error-compensating (ECS)
 };
 
 /// Pressure-gradient models.

@@ -13,6 +13,7 @@ ParticleSet<D>::ParticleSet(exec::Backend b, std::size_t n)
       pnd(b),
       pnd_k(b),
       pnd_km1(b),
+      pnd_rate_k(b),
       kind(b),
       surface(b),
       id(b),
@@ -29,6 +30,7 @@ void ParticleSet<D>::resize(std::size_t n) {
   pnd.resize_preserve(n);
   pnd_k.resize_preserve(n);
   pnd_km1.resize_preserve(n);
+  if (track_pnd_rate_) pnd_rate_k.resize_preserve(n);
   kind.resize_preserve(n);
   surface.resize_preserve(n);
   id.resize_preserve(n);
@@ -36,9 +38,28 @@ void ParticleSet<D>::resize(std::size_t n) {
 }
 
 template <int D>
+void ParticleSet<D>::track_pnd_rate(bool on) {
+  track_pnd_rate_ = on;
+  if (on) {
+    pnd_rate_k.resize_preserve(n_);
+  } else {
+    pnd_rate_k.resize(0);
+  }
+}
+
+template <int D>
 ParticleView<D> ParticleSet<D>::view() {
-  return ParticleView<D>{pos.view(),     vel.view(),  pressure.view(), pnd.view(), pnd_k.view(),
-                         pnd_km1.view(), kind.view(), surface.view(),  id.view(),  n_};
+  return ParticleView<D>{pos.view(),
+                         vel.view(),
+                         pressure.view(),
+                         pnd.view(),
+                         pnd_k.view(),
+                         pnd_km1.view(),
+                         pnd_rate_k.view(),
+                         kind.view(),
+                         surface.view(),
+                         id.view(),
+                         n_};
 }
 
 template <int D>
@@ -49,6 +70,8 @@ void ParticleSet<D>::copy_from(const ParticleSet& o) {
   exec::deep_copy(pnd, o.pnd);
   exec::deep_copy(pnd_k, o.pnd_k);
   exec::deep_copy(pnd_km1, o.pnd_km1);
+  track_pnd_rate_ = o.track_pnd_rate_;
+  exec::deep_copy(pnd_rate_k, o.pnd_rate_k);
   exec::deep_copy(kind, o.kind);
   exec::deep_copy(surface, o.surface);
   exec::deep_copy(id, o.id);
@@ -82,6 +105,7 @@ void ParticleSet<D>::permute(exec::View<const Index> order) {
   detail::gather_field(backend_, pnd, spare_.pnd, order);
   detail::gather_field(backend_, pnd_k, spare_.pnd_k, order);
   detail::gather_field(backend_, pnd_km1, spare_.pnd_km1, order);
+  if (track_pnd_rate_) detail::gather_field(backend_, pnd_rate_k, spare_.pnd_rate_k, order);
   detail::gather_field(backend_, kind, spare_.kind, order);
   detail::gather_field(backend_, surface, spare_.surface, order);
   detail::gather_field(backend_, id, spare_.id, order);

@@ -14,6 +14,7 @@ template <int D>
 struct ParticleRecord {
   Vec<D> pos, vel;
   Real pressure, pnd, pnd_k, pnd_km1;
+  Real pnd_rate_k;  ///< 0 where the set does not track it
   std::int64_t id;
   std::uint8_t kind, surface;
 };
@@ -33,6 +34,7 @@ void pack(const ParticleSet<D>& p, const std::uint32_t* idx, std::size_t n,
     r.pnd = p.pnd.data()[i];
     r.pnd_k = p.pnd_k.data()[i];
     r.pnd_km1 = p.pnd_km1.data()[i];
+    r.pnd_rate_k = p.tracks_pnd_rate() ? p.pnd_rate_k.data()[i] : Real(0);
     r.id = p.id.data()[i];
     r.kind = p.kind.data()[i];
     r.surface = p.surface.data()[i];
@@ -53,6 +55,7 @@ void append(ParticleSet<D>& p, const ParticleRecord<D>* rec, std::size_t n) {
     p.pnd.data()[i] = r.pnd;
     p.pnd_k.data()[i] = r.pnd_k;
     p.pnd_km1.data()[i] = r.pnd_km1;
+    if (p.tracks_pnd_rate()) p.pnd_rate_k.data()[i] = r.pnd_rate_k;
     p.id.data()[i] = r.id;
     p.kind.data()[i] = r.kind;
     p.surface.data()[i] = r.surface;

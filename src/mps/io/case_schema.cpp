@@ -100,9 +100,13 @@ std::vector<P> scheme_params() {
           "scheme.source_term", MPS_FIELD(solver.source_term),
           {{"standard", SourceTerm::standard},
            {"kondo_koshizuka2011", SourceTerm::kondo_koshizuka2011},
-           {"tanaka_masunaga2010", SourceTerm::tanaka_masunaga2010}},
-          "PPE source term: PND deviation (Koshizuka & Oka 1996), Kondo & Koshizuka 2011, or "
-          "velocity divergence with a PND relaxation (Tanaka & Masunaga 2010)"),
+           {"tanaka_masunaga2010", SourceTerm::tanaka_masunaga2010},
+           {"khayyer_gotoh2009", SourceTerm::khayyer_gotoh2009},
+           {"khayyer_gotoh2011", SourceTerm::khayyer_gotoh2011}},
+          "PPE source term: PND deviation (Koshizuka & Oka 1996), Kondo & Koshizuka 2011, "
+          "velocity divergence with a PND relaxation (Tanaka & Masunaga 2010), the rate of "
+          "change of the PND (Khayyer & Gotoh 2009, HS), or HS with the error-compensating "
+          "terms (Khayyer & Gotoh 2011, ECS)"),
       choice<Case, Gradient>(
           "scheme.gradient", MPS_FIELD(solver.gradient),
           {{"standard", Gradient::standard}, {"iribe_nakaza2011", Gradient::iribe_nakaza2011}},

@@ -15,6 +15,26 @@
 //    does not see the PND noise of a disordered arrangement; the PND term
 //    with a small gamma only keeps the density from drifting. A PND-only
 //    source puts that noise, divided by dt^2, into the pressure.
+// Two more take the rate of change of the PND, Dn/Dt = -sum_j re/r_ij^3
+// (r_ij . u_ij) (kernels/pnd_rate.hpp), in place of its deviation:
+//  - khayyer_gotoh2009 (Khayyer & Gotoh, Coastal Eng. 56 (2009) 419, the
+//    higher-order source HS): <lap p>_i = -(rho/(n0 dt)) Dn*_i/Dt, so
+//      b_i = (Dn*_i/Dt) / (n0 dt),
+//    with the velocities u* and positions r* after the explicit step, as the
+//    paper's "*" and the OpenMPS implementation (MPS_HS) take them. A
+//    compression (Dn/Dt > 0) gives b > 0, a pressure peak, as n* > n0 does in
+//    the standard term. No PND deviation enters: nothing pulls a drifted
+//    density back, and the PND noise reaches the pressure as 1/dt, not 1/dt^2.
+//  - khayyer_gotoh2011 (Khayyer & Gotoh, J. Comput. Phys. 230 (2011) 3093,
+//    the error-compensating source ECS) adds, inside the bracket,
+//      |e^k| Dn^k/Dt + |Dn^k/Dt| e^k,   e^k = (n^k - n0)/n0,
+//    the two dynamic coefficients alpha = |e^k| and beta = |dt/n0 Dn^k/Dt| of
+//    the paper, both at the start of the step (r^k, u^k, n^k; OpenMPS
+//    ComputeErrorCorrection runs before the explicit step): a drifted PND is
+//    pushed back in proportion to how fast the particles move, and where
+//    n^k = n0 it is HS.
+// Neither has a relaxation coefficient: scheme.relaxation_in leaves them as
+// they are.
 #include "mps/exec/config.hpp"
 
 namespace mps::kernels {
@@ -62,6 +82,19 @@ MPS_HD inline Real source_term(const SourceTermCoefficients& c, Real n_star, Rea
 MPS_HD inline Real tanaka_masunaga2010_source(Real divergence, Real n_k, Real n0, Real dt,
                                               Real gamma) {
   return -divergence / dt + gamma * (n_k - n0) / (dt * dt * n0);
+}
+
+/// khayyer_gotoh2009 (HS): rate = Dn*/Dt at r*, u*.
+MPS_HD inline Real khayyer_gotoh2009_source(Real rate, Real n0, Real dt) {
+  return rate / (n0 * dt);
+}
+
+/// khayyer_gotoh2011 (HS + ECS): rate = Dn*/Dt at r*, u*; rate_k = Dn/Dt and
+/// n_k = n at the start of the step.
+MPS_HD inline Real khayyer_gotoh2011_source(Real rate, Real rate_k, Real n_k, Real n0, Real dt) {
+  const Real e = (n_k - n0) / n0;
+  const Real ecs = (e < 0 ? -e : e) * rate_k + (rate_k < 0 ? -rate_k : rate_k) * e;
+  return (rate + ecs) / (n0 * dt);
 }
 
 }  // namespace mps::kernels

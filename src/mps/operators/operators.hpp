@@ -18,6 +18,12 @@ template <int D>
 void compute_pnd(exec::Backend b, ParticleView<D> p, NeighborList nl, Real re,
                  exec::View<Real> out);
 
+/// out[i] = Dn_i/Dt = -sum_j re/r_ij^3 (r_ij . u_ij) over the same pairs as
+/// compute_pnd (kernels/pnd_rate.hpp), at the positions and velocities of p.
+template <int D>
+void compute_pnd_rate(exec::Backend b, ParticleView<D> p, NeighborList nl, Real re,
+                      exec::View<Real> out);
+
 /// Explicit acceleration of fluid particles: gravity + nu <lap u> + the
 /// kondo2007 force / m (when c.st_coefficient != 0). Zero elsewhere.
 template <int D>

@@ -5,6 +5,7 @@
 #include "mps/exec/algorithms.hpp"
 #include "mps/exec/parallel.hpp"
 #include "mps/kernels/divergence.hpp"
+#include "mps/kernels/pnd_rate.hpp"
 #include "mps/kernels/ppe_coefficients.hpp"
 #include "mps/kernels/source_term.hpp"
 #include "mps/neighbor/neighbor_loop.hpp"
@@ -46,6 +47,13 @@ void PressureSystem<D>::assemble(ParticleView<D> p, NeighborList nl, const Solve
   const Real compress = s.compressibility / (dt * dt);
   const Real n0 = c.n0_pnd;
   const bool divergence_source = s.source_term == SourceTerm::tanaka_masunaga2010;
+  // khayyer_gotoh2009/2011: Dn*/Dt at r*, u* on the PND's pairs; 2011 adds
+  // the error-compensating terms from n^k and Dn^k/Dt (p.pnd_rate_k).
+  const bool rate_source = s.source_term == SourceTerm::khayyer_gotoh2009 ||
+                           s.source_term == SourceTerm::khayyer_gotoh2011;
+  const bool error_compensating = s.source_term == SourceTerm::khayyer_gotoh2011;
+  const Real re_rate = c.re_pnd;
+  const Real re_rate2 = re_rate * re_rate;
   const Real dt_ref = s.relaxation_dt_ref();
   const Real tm_gamma =
       kernels::in_physical_time(kernels::SourceTermCoefficients{0, 0, s.tm_gamma}, dt, dt_ref)
@@ -79,6 +87,13 @@ void PressureSystem<D>::assemble(ParticleView<D> p, NeighborList nl, const Solve
           for_each_neighbor(p, nl, i, re_div2, AnyNeighbor{}, div);
           rhs[i] = fill.known + kernels::tanaka_masunaga2010_source(div.divergence(n0_div),
                                                                     p.pnd_k[i], n0, dt, tm_gamma);
+        } else if (rate_source) {
+          kernels::PndRateSum<D> rate{re_rate, p.vel, p.vel[i]};
+          for_each_neighbor(p, nl, i, re_rate2, AnyNeighbor{}, rate);
+          rhs[i] = fill.known + (error_compensating
+                                     ? kernels::khayyer_gotoh2011_source(rate.rate, p.pnd_rate_k[i],
+                                                                         p.pnd_k[i], n0, dt)
+                                     : kernels::khayyer_gotoh2009_source(rate.rate, n0, dt));
         } else {
           rhs[i] =
               fill.known + kernels::source_term(src, p.pnd[i], p.pnd_k[i], p.pnd_km1[i], n0, dt);

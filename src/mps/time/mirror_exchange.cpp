@@ -82,6 +82,7 @@ void MirrorExchange<D>::add_ghosts(ParticleSet<D>& p, Real width) {
     p.pnd.data()[j] = p.pnd.data()[i];
     p.pnd_k.data()[j] = p.pnd_k.data()[i];
     p.pnd_km1.data()[j] = p.pnd_km1.data()[i];
+    if (p.tracks_pnd_rate()) p.pnd_rate_k.data()[j] = p.pnd_rate_k.data()[i];
     p.kind.data()[j] = p.kind.data()[i];
     p.surface.data()[j] = p.surface.data()[i];
     p.id.data()[j] = p.id.data()[i];

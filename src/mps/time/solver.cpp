@@ -180,7 +180,9 @@ Solver<D>::Solver(const SolverParams& params, ParticleSet<D>& particles, double 
       search_pos_(particles.backend()),
       global_index_(particles.backend()),
       time_(start_time),
-      step_(start_step) {}
+      step_(start_step) {
+  particles_.track_pnd_rate(params.source_term == SourceTerm::khayyer_gotoh2011);
+}
 
 template <int D>
 void Solver<D>::initialize(bool fresh_history) {
@@ -250,6 +252,11 @@ StepReport Solver<D>::step() {
   StepReport rep;
   vec_scratch_.resize(particles_.size());
 
+  // khayyer_gotoh2011: Dn^k/Dt of its error-compensating terms, at r^k and
+  // u^k, before the explicit step moves them (on the list that gives n^k).
+  if (particles_.tracks_pnd_rate())
+    ops::compute_pnd_rate(b, owned_view(), neighbors_.list(), constants_.re_pnd,
+                          particles_.pnd_rate_k.view());
   // Explicit part on the list of the previous search (the positions have
   // moved only by the pressure correction since, O(dt^2)).
   ops::explicit_acceleration(b, owned_view(), neighbors_.list(), params_, constants_,
