@@ -15,6 +15,7 @@
 #include "../support/eigen_csr.hpp"
 #include "../support/on_backend.hpp"
 #include "../support/ppe_tank.hpp"
+#include "../support/tank.hpp"
 #include "mps/neighbor/neighbor_search.hpp"
 #include "mps/operators/operators.hpp"
 #include "mps/ppe/pcg.hpp"
@@ -197,6 +198,129 @@ TEST_P(Ppe, ReportsFailureWhenIterationsRunOut) {
   EXPECT_FALSE(r.converged);
   EXPECT_EQ(r.iterations, 3);
   EXPECT_GT(r.relative_residual, 1e-12);
+}
+
+/// A 2D tank on its perfect lattice whose water is in the uniform strain
+/// u = eps (r - r_c) (r_c the water's centre; the walls at rest), n^k =
+/// (1 + e) n*, assembled with a khayyer_gotoh source term on backend b.
+struct StrainedTank {
+  SolverParams s;
+  SchemeConstants c;
+  ParticleSet<2> host{exec::Backend::host};
+  NeighborSearch<2> nb{exec::Backend::host};
+  Real dt = 5e-4;
+  std::vector<Real> rhs;
+  Eigen::VectorXd pressure;
+
+  StrainedTank(exec::Backend b, SourceTerm st, double eps, double e) {
+    s.dimension = 2;
+    s.particle_spacing = 0.01;
+    s.source_term = st;
+    host = build_particles<2>(test::water_in_tank({0.3, 0.2, 0}, {0.3, 0.3, 0}), s);
+    host.track_pnd_rate(st == SourceTerm::khayyer_gotoh2011);
+    c = make_scheme_constants(s);
+    const Vec<2> centre{{0.15, 0.1}};
+    for (std::size_t i = 0; i < host.size(); ++i)
+      host.vel.data()[i] = host.kind.data()[i] == kind_code(Kind::fluid)
+                               ? Real(eps) * (host.pos.data()[i] - centre)
+                               : Vec<2>::zero();
+    nb.update(host, c.re_max, true);
+    ParticleView<2> v = host.view();
+    ops::compute_pnd<2>(exec::Backend::host, v, nb.list(), c.re_pnd, v.pnd);
+    if (host.tracks_pnd_rate())
+      ops::compute_pnd_rate<2>(exec::Backend::host, v, nb.list(), c.re_pnd, v.pnd_rate_k);
+    for (std::size_t i = 0; i < host.size(); ++i) {
+      v.pnd_k[i] = v.pnd[i] * Real(1 + e);
+      v.pnd_km1[i] = v.pnd[i];
+    }
+    ops::detect_free_surface<2>(exec::Backend::host, v, nb.list(), s, c);
+    ParticleSet<2> p(b);
+    p.copy_from(host);
+    const test::NeighborListOn nl(b, nb.list());
+    ppe::PressureSystem<2> sys(b);
+    sys.assemble(p.view(), nl.list(), s, c, dt);
+    rhs = test::host_copy(sys.rhs());
+    const auto a = test::to_eigen(sys.matrix().view());
+    Eigen::VectorXd bv(static_cast<int>(rhs.size()));
+    for (std::size_t i = 0; i < rhs.size(); ++i) bv[static_cast<int>(i)] = rhs[i];
+    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg;
+    cg.setTolerance(1e-12);
+    cg.setMaxIterations(5000);
+    cg.compute(a);
+    pressure = cg.solve(bv);
+    EXPECT_EQ(cg.info(), Eigen::Success);
+  }
+
+  bool interior_fluid(std::size_t i) const {
+    return host.kind.data()[i] == kind_code(Kind::fluid) && host.surface.data()[i] == 0;
+  }
+  double mean_interior_pressure() const {
+    double sum = 0;
+    int count = 0;
+    for (std::size_t i = 0; i < host.size(); ++i)
+      if (interior_fluid(i)) {
+        sum += pressure[static_cast<int>(i)];
+        ++count;
+      }
+    EXPECT_GT(count, 100);
+    return sum / count;
+  }
+};
+
+// The sign and size of the HS source in a PPE. Where a fluid particle's
+// whole support is fluid lattice the row's b is Dn/Dt / (n0 dt) with Dn/Dt =
+// -eps (n0 + N) (SourceTerm.KhayyerGotohRateOfUniformStrain), to the
+// round-off of the pair sums (1e-12); compression (eps < 0) gives a positive
+// mean interior pressure, expansion the opposite: the system is linear and
+// b odd in eps, so p(-eps) = -p(eps) to the solver's tolerance (1e-12 of
+// ||b||, times the matrix's condition number ~1e4: 1e-7 of the scale).
+TEST_P(Ppe, KhayyerGotohCompressionIsAPressurePeak) {
+  const double eps = -2.0;
+  const StrainedTank in(backend(), SourceTerm::khayyer_gotoh2009, eps, 0.0);
+  const StrainedTank out(backend(), SourceTerm::khayyer_gotoh2009, -eps, 0.0);
+  const double n0 = in.c.n0_pnd;
+  const double want = -eps * (n0 + 12) / (n0 * in.dt);
+  int deep = 0;
+  for (std::size_t i = 0; i < in.host.size(); ++i) {
+    const Vec<2> x = in.host.pos.data()[i];
+    const bool far = x[0] > 0.04 && x[0] < 0.26 && x[1] > 0.04 && x[1] < 0.15;
+    if (!far || !in.interior_fluid(i)) continue;
+    EXPECT_NEAR(in.rhs[i], want, 1e-12 * std::fabs(want)) << "particle " << i;
+    ++deep;
+  }
+  EXPECT_GT(deep, 100);
+  const double p_in = in.mean_interior_pressure(), p_out = out.mean_interior_pressure();
+  EXPECT_GT(p_in, 0);
+  EXPECT_LT(p_out, 0);
+  double scale = 0, diff = 0;
+  for (int i = 0; i < in.pressure.size(); ++i) {
+    scale = std::fmax(scale, std::fabs(in.pressure[i]));
+    diff = std::fmax(diff, std::fabs(in.pressure[i] + out.pressure[i]));
+  }
+  EXPECT_LT(diff, 1e-7 * scale);
+}
+
+// ECS in a PPE: with n^k 1 % above n* and the water still compressing it
+// asks for more pressure than HS, with n^k 1 % below and the water still
+// expanding for less; at rows where n^k = n0 (the deep lattice, n^k = n*
+// there) its rows are HS's.
+TEST_P(Ppe, KhayyerGotohErrorCompensationAddsToACompression) {
+  const StrainedTank hs(backend(), SourceTerm::khayyer_gotoh2009, -2.0, 0.0);
+  const StrainedTank ecs(backend(), SourceTerm::khayyer_gotoh2011, -2.0, 0.01);
+  EXPECT_GT(ecs.mean_interior_pressure(), hs.mean_interior_pressure());
+  const StrainedTank hs_out(backend(), SourceTerm::khayyer_gotoh2009, 2.0, 0.0);
+  const StrainedTank ecs_out(backend(), SourceTerm::khayyer_gotoh2011, 2.0, -0.01);
+  EXPECT_LT(ecs_out.mean_interior_pressure(), hs_out.mean_interior_pressure());
+  // where n^k = n0 exactly (the deep lattice) the rows are HS's
+  const double n0 = hs.c.n0_pnd;
+  const StrainedTank at_n0(backend(), SourceTerm::khayyer_gotoh2011, -2.0, 0.0);
+  int deep = 0;
+  for (std::size_t i = 0; i < hs.host.size(); ++i) {
+    if (!hs.interior_fluid(i) || std::fabs(hs.host.pnd.data()[i] - n0) > 1e-12 * n0) continue;
+    EXPECT_NEAR(at_n0.rhs[i], hs.rhs[i], 1e-12 * std::fabs(hs.rhs[i])) << "particle " << i;
+    ++deep;
+  }
+  EXPECT_GT(deep, 100);
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, Ppe, test::all_backends(), test::backend_name);

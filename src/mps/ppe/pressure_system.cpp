@@ -1,6 +1,7 @@
 #include "mps/ppe/pressure_system.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "mps/exec/algorithms.hpp"
 #include "mps/exec/parallel.hpp"
@@ -52,6 +53,9 @@ void PressureSystem<D>::assemble(ParticleView<D> p, NeighborList nl, const Solve
   const bool rate_source = s.source_term == SourceTerm::khayyer_gotoh2009 ||
                            s.source_term == SourceTerm::khayyer_gotoh2011;
   const bool error_compensating = s.source_term == SourceTerm::khayyer_gotoh2011;
+  if (error_compensating && p.pnd_rate_k.size() < n)
+    throw std::logic_error(
+        "khayyer_gotoh2011: the particle set does not track Dn/Dt (ParticleSet::track_pnd_rate)");
   const Real re_rate = c.re_pnd;
   const Real re_rate2 = re_rate * re_rate;
   const Real dt_ref = s.relaxation_dt_ref();
