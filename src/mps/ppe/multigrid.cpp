@@ -38,6 +38,7 @@ struct Level {
         work1(b),
         work2(b),
         res(b),
+        prolonged(b),
         extra_rhs(b),
         extra_x(b),
         inverse(b) {}
@@ -67,6 +68,7 @@ struct Level {
   // Cycle arrays: this level's right-hand side and result (levels >= 1;
   // level 0 uses the caller's), and the work of its own cycle.
   exec::Buffer<T> rhs, solution, work1, work2, res;
+  exec::Buffer<T> prolonged;           ///< P e, the coarse correction on this level's rows
   exec::Buffer<T> extra_rhs, extra_x;  ///< W-cycle: the further cycles' rhs and result
 
   // Coarsest level.
@@ -372,17 +374,19 @@ void apply_inverse(exec::Backend b, std::size_t n, exec::View<const T> inverse,
       });
 }
 
-/// x = w D^-1 b, and res = b - A x, in one pass (the first sweep from zero).
+/// x = w D^-1 b, then res = b - A x (the first sweep from zero). Two
+/// passes: the row sums gather x, one array, instead of forming each x_j
+/// from two (the same values, so the same result), which made the fused
+/// pass slower than the stream it saves.
 template <class T>
 void smooth_from_zero(exec::Backend b, const BasicCsrView<T>& a, exec::View<const T> inv_diag, T w,
                       exec::View<const T> rhs, exec::View<T> x, exec::View<T> res) {
   const BasicCsrView<T> m = a;
   exec::parallel_for(
-      b, "pcg_mg_smooth_residual", m.rows, MPS_LAMBDA(std::size_t i) {
-        const T ax = csr_row_sum(m, i, [&](Index j) { return w * inv_diag[j] * rhs[j]; });
-        x[i] = w * inv_diag[i] * rhs[i];
-        res[i] = rhs[i] - ax;
-      });
+      b, "pcg_mg_scale", m.rows, MPS_LAMBDA(std::size_t i) { x[i] = w * inv_diag[i] * rhs[i]; });
+  exec::parallel_for(
+      b, "pcg_mg_smooth_residual", m.rows,
+      MPS_LAMBDA(std::size_t i) { res[i] = rhs[i] - row_times(m, i, x.data()); });
 }
 
 /// y = x + w D^-1 (b - A x).
@@ -428,22 +432,30 @@ void restrict_residual(exec::Backend b, const Level<T>& L, exec::View<const T> r
       });
 }
 
+/// pe = P e: each row's aggregate's coarse value (0 for rows in none).
+template <class T>
+void prolong(exec::Backend b, exec::View<const Index> agg, exec::View<const T> coarse_x,
+             exec::View<T> pe) {
+  exec::parallel_for(
+      b, "pcg_mg_prolong", pe.size(), MPS_LAMBDA(std::size_t i) {
+        const Index I = agg[i];
+        pe[i] = I >= 0 ? coarse_x[static_cast<std::size_t>(I)] : T(0);
+      });
+}
+
 /// The coarse correction x' = x + alpha P e and the first post-sweep of
 /// Jacobi on x', fused: A x' = (b - res) + alpha A P e, so
-///   y = x' + w D^-1 (res - alpha A P e).
+///   y = x' + w D^-1 (res - alpha A P e),
+/// with P e from prolong (the row sums gather one array, not two in a chain).
 template <class T>
 void correct_and_smooth(exec::Backend b, const BasicCsrView<T>& a, exec::View<const T> inv_diag,
-                        exec::View<const Index> agg, T w, T alpha, exec::View<const T> coarse_x,
-                        exec::View<const T> x, exec::View<const T> res, exec::View<T> y) {
+                        T w, T alpha, exec::View<const T> pe, exec::View<const T> x,
+                        exec::View<const T> res, exec::View<T> y) {
   const BasicCsrView<T> m = a;
   exec::parallel_for(
       b, "pcg_mg_correct_smooth", m.rows, MPS_LAMBDA(std::size_t i) {
-        const T ape = csr_row_sum(m, i, [&](Index j) {
-          const Index J = agg[j];
-          return J >= 0 ? coarse_x[J] : T(0);
-        });
-        const Index I = agg[i];
-        const T corrected = x[i] + (I >= 0 ? alpha * coarse_x[static_cast<std::size_t>(I)] : T(0));
+        const T ape = row_times(m, i, pe.data());
+        const T corrected = x[i] + alpha * pe[i];
         y[i] = corrected + w * inv_diag[i] * (res[i] - alpha * ape);
       });
 }
@@ -496,6 +508,7 @@ bool setup_levels(exec::Backend b, const MultigridOptions& o,
     L.work1.resize(L.a.rows);
     L.work2.resize(L.a.rows);
     L.res.resize(L.a.rows);
+    L.prolonged.resize(L.a.rows);
     current = C.op.view();
     current_coords = L.coarse_coords.cview();
     for (int d = 0; d < 3; ++d) current_dims[d] = L.coarse_dims[d];
@@ -576,11 +589,13 @@ void cycle(exec::Backend b, const MultigridOptions& o, MultigridPreconditioner::
     }
   }
   const T alpha = static_cast<T>(o.coarse_scaling);
+  const exec::View<T> pe = L.prolonged.view();
+  prolong<T>(b, L.agg.cview(), coarse_x, pe);
   if (sweeps == 1) {
-    correct_and_smooth<T>(b, L.a, dinv, L.agg.cview(), w, alpha, coarse_x, x, res, out);
+    correct_and_smooth<T>(b, L.a, dinv, w, alpha, pe, x, res, out);
     return;
   }
-  correct_and_smooth<T>(b, L.a, dinv, L.agg.cview(), w, alpha, coarse_x, x, res, y);
+  correct_and_smooth<T>(b, L.a, dinv, w, alpha, pe, x, res, y);
   std::swap(x, y);
   for (int s = 1; s < sweeps; ++s) {
     jacobi_sweep<T>(b, L.a, dinv, w, rhs, x, s + 1 == sweeps ? out : y);
