@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <limits>
@@ -522,6 +524,145 @@ TEST_P(KernelsOnBackend, LaplacianOfQuadraticField) {
   expect_exact_on_perfect_lattice<3>(backend());
   EXPECT_NEAR(laplacian_at_origin_of_jittered_lattice<2>(backend()), 4.0, 0.05 * 4.0);
   EXPECT_NEAR(laplacian_at_origin_of_jittered_lattice<3>(backend()), 6.0, 0.05 * 6.0);
+}
+
+/// grad p at every particle of a free cluster (no wall, no dummy) through
+/// ops::minimum_pressure and ops::pressure_gradient, as the solver calls them.
+template <int D>
+std::vector<Vec<D>> cluster_gradient(exec::Backend b, const ParticleSet<D>& host, Gradient g,
+                                     SurfaceTensionModel st) {
+  SolverParams s = lattice_params(D, Real(0.01));
+  s.gradient = g;
+  s.surface_tension_model = st;
+  const SchemeConstants c = make_scheme_constants(s);
+  ParticleSet<D> p(b);
+  p.copy_from(host);
+  NeighborSearch<D> nb(b);
+  nb.update(p, c.re_max, false);
+  exec::Buffer<Real> p_hat(b, p.size());
+  exec::Buffer<Vec<D>> grad(b, p.size());
+  exec::Buffer<std::uint8_t> fallback(b, p.size());
+  ops::minimum_pressure<D>(b, p.view(), nb.list(), s, c, p_hat.view());
+  ops::pressure_gradient<D>(b, p.view(), nb.list(), s, c, grad.view(), fallback.view(),
+                            p_hat.cview());
+  return exec::to_host_vector(grad);
+}
+
+/// max_d |sum_i grad_i| / sum_i |grad_i|: the net pressure force on the
+/// cluster relative to the forces on its particles.
+template <int D>
+double net_force_share(const std::vector<Vec<D>>& grad) {
+  Vec<D> net = Vec<D>::zero();
+  double total = 0;
+  for (const Vec<D>& g : grad) {
+    net += g;
+    total += std::sqrt(double(norm2(g)));
+  }
+  double m = 0;
+  for (int d = 0; d < D; ++d) m = std::fmax(m, std::fabs(double(net[d])));
+  return m / total;
+}
+
+// A free cluster (a jittered lattice, 20 % of l0, no walls) with arbitrary
+// pressures (uniform in [-500, 1500] Pa) and its outer layer flagged as free
+// surface (fuerstenau2020 takes differences to a surface particle's own
+// pressure there). khayyer_gotoh2008's pair terms are antisymmetric to the
+// bit (kernels/gradient_khayyer_gotoh2008.hpp), so the net force is only the
+// rounding of the per-particle sums, at most a few tens of terms each of at
+// most |grad_i|-sized parts: 1e4 eps of sum |grad_i| bounds it with room.
+// The standard and corrected gradients are not antisymmetric: on this
+// cluster their net force is of the order of the forces themselves, and
+// the 1e-3 bound shows that the test can fail.
+template <int D>
+void expect_cluster_momentum(exec::Backend b) {
+  const int m = D == 2 ? 7 : 4;
+  const Real l0 = 0.01;
+  ParticleSet<D> host = lattice_particles<D>(m, l0, 0.2, 13);
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-500.0, 1500.0);
+  for (std::size_t i = 0; i < host.size(); ++i) {
+    host.pressure.data()[i] = static_cast<Real>(u(rng));
+    host.surface.data()[i] = interior<D>(host.pos.data()[i], m, l0, 1.0) ? 0 : 1;
+  }
+  const double eps = std::numeric_limits<Real>::epsilon();
+  for (SurfaceTensionModel st : {SurfaceTensionModel::none, SurfaceTensionModel::fuerstenau2020}) {
+    const char* name = st == SurfaceTensionModel::none ? "none" : "fuerstenau2020";
+    const double kg =
+        net_force_share<D>(cluster_gradient<D>(b, host, Gradient::khayyer_gotoh2008, st));
+    const double sd = net_force_share<D>(cluster_gradient<D>(b, host, Gradient::standard, st));
+    const double in =
+        net_force_share<D>(cluster_gradient<D>(b, host, Gradient::iribe_nakaza2011, st));
+    std::printf(
+        "D = %d, surface tension %s, |sum grad| / sum |grad|: khayyer_gotoh2008 %.3g, "
+        "standard %.3g, iribe_nakaza2011 %.3g\n",
+        D, name, kg, sd, in);
+    EXPECT_LT(kg, 1e4 * eps) << "D " << D << " surface tension " << name;
+    EXPECT_GT(sd, 1e-3) << "D " << D << " surface tension " << name;
+    EXPECT_GT(in, 1e-3) << "D " << D << " surface tension " << name;
+  }
+}
+
+TEST_P(KernelsOnBackend, KhayyerGotohConservesMomentumOfFreeCluster) {
+  expect_cluster_momentum<2>(backend());
+  expect_cluster_momentum<3>(backend());
+}
+
+/// The largest error |grad - a| / |a| of each model at the particles whose
+/// neighbours' neighbourhoods are whole (two radii inside the lattice), for
+/// p = 2000 Pa + a . x on a lattice jittered by `jitter` l0.
+template <int D>
+void linear_field_errors(exec::Backend b, double jitter, double err[3]) {
+  const int m = D == 2 ? 8 : 7;
+  const Real l0 = 0.01;
+  ParticleSet<D> host = lattice_particles<D>(m, l0, jitter, 23);
+  Vec<D> a;
+  for (int d = 0; d < D; ++d) a[d] = Real(7e4) * (Real(0.7) - Real(1.3) * d);
+  for (std::size_t i = 0; i < host.size(); ++i)
+    host.pressure.data()[i] = Real(2000) + dot(a, host.pos.data()[i]);
+  const Gradient models[3] = {Gradient::standard, Gradient::iribe_nakaza2011,
+                              Gradient::khayyer_gotoh2008};
+  for (int k = 0; k < 3; ++k) {
+    const std::vector<Vec<D>> g =
+        cluster_gradient<D>(b, host, models[k], SurfaceTensionModel::none);
+    err[k] = 0;
+    int checked = 0;
+    for (std::size_t i = 0; i < host.size(); ++i) {
+      if (!interior<D>(host.pos.data()[i], m, l0, 2 * 2.1)) continue;
+      err[k] = std::fmax(err[k], std::sqrt(double(norm2(g[i] - a)) / double(norm2(a))));
+      ++checked;
+    }
+    EXPECT_GT(checked, 0);
+  }
+}
+
+// The price of the symmetric bracket. On a perfect lattice p - p_hat is the
+// same number at every particle whose neighbourhood is whole (the drop to
+// its lowest neighbour), so (p_i - p_hat_i) + (p_j - p_hat_j) is a constant
+// and its sum against r_ij w / r^2 vanishes by symmetry: khayyer_gotoh2008
+// gives no gradient of a linear field at all (error 1), where the standard
+// gradient is exact (to 1e-12 of |a|: p ~ 2e3 Pa, its round-off over the
+// lattice's ~1e2 |a| l0 differences). On a jittered lattice (10 % of l0)
+// none is exact: the standard and the corrected ones err by the shift's
+// (p_i - p_hat_i) sum_j r_ij w / r^2, khayyer_gotoh2008 still misses the
+// gradient (error about 1, printed). docs/validation.md gives the numbers.
+template <int D>
+void expect_linear_field_accuracy(exec::Backend b) {
+  double perfect[3], jittered[3];
+  linear_field_errors<D>(b, 0.0, perfect);
+  linear_field_errors<D>(b, 0.1, jittered);
+  EXPECT_LT(perfect[0], 1e-12) << "D " << D;
+  EXPECT_LT(perfect[1], 1e-12) << "D " << D;
+  EXPECT_NEAR(perfect[2], 1.0, 1e-9) << "D " << D;
+  std::printf(
+      "D = %d, linear p, max |grad - a| / |a|: perfect lattice standard %.3g, "
+      "iribe_nakaza2011 %.3g, khayyer_gotoh2008 %.3g; jittered 0.1 l0: %.3g, %.3g, %.3g\n",
+      D, perfect[0], perfect[1], perfect[2], jittered[0], jittered[1], jittered[2]);
+  EXPECT_GT(jittered[2], jittered[0]) << "D " << D;
+}
+
+TEST_P(KernelsOnBackend, KhayyerGotohGradientOfLinearField) {
+  expect_linear_field_accuracy<2>(backend());
+  expect_linear_field_accuracy<3>(backend());
 }
 
 // for_each_neighbor shows a functor exactly the pairs of the list inside its

@@ -40,6 +40,7 @@ struct DropSetup {
   /// solver's default.
   Real re_surface_tension = 0;
   SurfaceTensionModel model = SurfaceTensionModel::kondo2007;
+  Gradient gradient = SolverParams{}.gradient;  ///< the solver's default unless a test picks one
   /// Applied to the solver parameters last (exploration hook; empty in tests).
   void (*tweak)(SolverParams&) = nullptr;
 };
@@ -57,6 +58,7 @@ inline SolverParams drop_solver_params(const DropSetup& d) {
   s.surface_tension_model = d.model;
   s.gravity = {0, 0, 0};
   s.source_term = d.source;
+  s.gradient = d.gradient;
   if (d.dim == 3) {
     s.re_laplacian = 2.1;
     s.surface_threshold = 0.98;

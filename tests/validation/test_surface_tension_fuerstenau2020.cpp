@@ -43,6 +43,7 @@ struct RestSummary {
   double capillary_max = 0;    ///< mu u_max / sigma over t > t_c
   double capillary_frame = 0;  ///< the same with u relative to the drop's mean velocity
   double drift_end = 0;        ///< mu |mean velocity| / sigma at the end
+  double drift_share = 0;      ///< share of the kinetic energy in the mean velocity, at the end
   double ke_early = 0;         ///< max kinetic energy over 1-5 t_c
   double ke_late = 0;          ///< max kinetic energy over 5-10 t_c
   double ke_growth = 0;        ///< max over 5-10 t_c / max over 1-5 t_c
@@ -64,6 +65,10 @@ RestSummary drop_at_rest(DropSetup d, double capillary_times) {
       s.capillary_frame = std::max(s.capillary_frame, mu * q.max_relative_speed / d.sigma);
     }
     s.drift_end = mu * q.mean_speed / d.sigma;
+    const double mass = d.density * std::pow(double(d.l0), D);
+    s.drift_share = q.kinetic > 0
+                        ? 0.5 * mass * double(r.particles) * q.mean_speed * q.mean_speed / q.kinetic
+                        : 0;
     if (q.t > tc && q.t <= 5 * tc) s.ke_early = std::max(s.ke_early, q.kinetic);
     if (q.t > 5 * tc) s.ke_late = std::max(s.ke_late, q.kinetic);
   }
@@ -71,17 +76,19 @@ RestSummary drop_at_rest(DropSetup d, double capillary_times) {
   s.ke_growth = s.ke_early > 0 ? s.ke_late / s.ke_early : 0;
   std::printf(
       "%dD R = %.0f l0 (%zu particles, R_eff %.3f mm), %.0f t_c = %.3f s: aspect max %.4f, "
-      "Ca max %.2e (in the drop's frame %.2e; drift at the end %.2e), KE max 1-5 t_c %.3e J, "
-      "5-10 t_c %.3e J (x %.2f), interior p %.4f of theory\n",
+      "Ca max %.2e (in the drop's frame %.2e; drift at the end %.2e, %.3g of the KE), KE max "
+      "1-5 t_c %.3e J, 5-10 t_c %.3e J (x %.2f), interior p %.4f of theory\n",
       D, d.radius / d.l0, r.particles, r.radius_eff * 1e3, capillary_times, d.end_time,
-      s.aspect_max, s.capillary_max, s.capillary_frame, s.drift_end, s.ke_early, s.ke_late,
-      s.ke_growth, s.p_ratio);
+      s.aspect_max, s.capillary_max, s.capillary_frame, s.drift_end, s.drift_share, s.ke_early,
+      s.ke_late, s.ke_growth, s.p_ratio);
   return s;
 }
 
 template <int D>
-void check_rest(double r_over_l0) {
-  const RestSummary s = drop_at_rest<D>(fuerstenau_drop(D, r_over_l0), 10);
+void check_rest(double r_over_l0, Gradient g = SolverParams{}.gradient) {
+  DropSetup d = fuerstenau_drop(D, r_over_l0);
+  d.gradient = g;
+  const RestSummary s = drop_at_rest<D>(d, 10);
   EXPECT_LT(s.aspect_max, 1.05);
   EXPECT_LE(s.capillary_max, 1e-2);
   EXPECT_LE(s.ke_growth, 1.0) << "the kinetic energy grows after the start-up";
@@ -95,6 +102,18 @@ TEST(Fuerstenau2020, DropAtRest2D_R20) {
 }
 TEST(Fuerstenau2020, DropAtRest3D_R10) {
   check_rest<3>(10);
+}
+// The same gates with the momentum-conserving gradient of Khayyer & Gotoh
+// (2008): its pair forces cancel, so the drop's mean velocity stays at
+// round-off (docs/validation.md, "Drops (fuerstenau2020)").
+TEST(Fuerstenau2020, DropAtRest2D_R10_KhayyerGotoh2008) {
+  check_rest<2>(10, Gradient::khayyer_gotoh2008);
+}
+TEST(Fuerstenau2020, DropAtRest2D_R20_KhayyerGotoh2008) {
+  check_rest<2>(20, Gradient::khayyer_gotoh2008);
+}
+TEST(Fuerstenau2020, DropAtRest3D_R10_KhayyerGotoh2008) {
+  check_rest<3>(10, Gradient::khayyer_gotoh2008);
 }
 
 /// The absolute interior pressure: the time mean over [1.5, 3] t_c of the

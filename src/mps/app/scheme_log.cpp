@@ -45,6 +45,18 @@ const char* source_term_name(SourceTerm t) {
   return "?";
 }
 
+const char* gradient_name(Gradient g) {
+  switch (g) {
+    case Gradient::standard:
+      return "standard";
+    case Gradient::iribe_nakaza2011:
+      return "iribe_nakaza2011";
+    case Gradient::khayyer_gotoh2008:
+      return "khayyer_gotoh2008";
+  }
+  return "?";
+}
+
 const char* surface_tension_name(SurfaceTensionModel m) {
   switch (m) {
     case SurfaceTensionModel::none:
@@ -62,8 +74,7 @@ const char* surface_tension_name(SurfaceTensionModel m) {
 void log_scheme(spdlog::logger& log, const Case& c, int dim, const SchemeConstants& k,
                 bool speed_limit_is_automatic) {
   log.info("scheme: source term {}, gradient {}, surface tension {}",
-           source_term_name(c.solver.source_term),
-           c.solver.gradient == Gradient::standard ? "standard" : "iribe_nakaza2011",
+           source_term_name(c.solver.source_term), gradient_name(c.solver.gradient),
            surface_tension_name(c.solver.surface_tension_model));
   log.info("lattice: n0(pnd) = {:.6f}, n0(laplacian) = {:.6f}, lambda = {:.6f} l0^2", k.n0_pnd,
            k.n0_laplacian, k.lambda_laplacian / (k.l0 * k.l0));

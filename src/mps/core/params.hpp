@@ -16,8 +16,10 @@ enum class SourceTerm {
 
 /// Pressure-gradient models.
 enum class Gradient {
-  standard,         ///< Koshizuka, Nobe & Oka 1998, minimum-pressure shift (eq. 5)
-  iribe_nakaza2011  ///< Iribe & Nakaza, JSCE B2 67 (2011) 36, corrected gradient (eq. 6)
+  standard,          ///< Koshizuka, Nobe & Oka 1998, minimum-pressure shift (eq. 5)
+  iribe_nakaza2011,  ///< Iribe & Nakaza, JSCE B2 67 (2011) 36, corrected gradient (eq. 6)
+  khayyer_gotoh2008  ///< Khayyer & Gotoh, Coastal Eng. J. 50 (2008) 179, CMPS: pairwise
+                     ///< antisymmetric, conserves linear momentum
 };
 
 enum class SurfaceTensionModel {

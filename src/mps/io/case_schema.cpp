@@ -105,9 +105,12 @@ std::vector<P> scheme_params() {
           "velocity divergence with a PND relaxation (Tanaka & Masunaga 2010)"),
       choice<Case, Gradient>(
           "scheme.gradient", MPS_FIELD(solver.gradient),
-          {{"standard", Gradient::standard}, {"iribe_nakaza2011", Gradient::iribe_nakaza2011}},
-          "pressure gradient: minimum-pressure standard or Iribe & Nakaza "
-          "2011 corrected"),
+          {{"standard", Gradient::standard},
+           {"iribe_nakaza2011", Gradient::iribe_nakaza2011},
+           {"khayyer_gotoh2008", Gradient::khayyer_gotoh2008}},
+          "pressure gradient: minimum-pressure standard, Iribe & Nakaza 2011 corrected, or the "
+          "CMPS gradient of Khayyer & Gotoh 2008 (symmetric pair terms: conserves linear "
+          "momentum; docs/validation.md)"),
       choice<Case, SurfaceTensionModel>(
           "scheme.surface_tension", MPS_FIELD(solver.surface_tension_model),
           {{"none", SurfaceTensionModel::none},

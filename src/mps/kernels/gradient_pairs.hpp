@@ -1,11 +1,13 @@
 #pragma once
-// The pair sums of the two gradient models, standard (gradient_standard.hpp)
-// and iribe_nakaza2011 (gradient_iribe_nakaza2011.hpp), over the non-dummy
-// neighbours within re_gradient.
+// The pair sums of the gradient models, standard (gradient_standard.hpp),
+// iribe_nakaza2011 (gradient_iribe_nakaza2011.hpp) and khayyer_gotoh2008
+// (gradient_khayyer_gotoh2008.hpp), over the non-dummy neighbours within
+// re_gradient.
 #include <cmath>
 
 #include "mps/exec/buffer.hpp"
 #include "mps/kernels/gradient_iribe_nakaza2011.hpp"
+#include "mps/kernels/gradient_khayyer_gotoh2008.hpp"
 #include "mps/kernels/gradient_standard.hpp"
 #include "mps/kernels/weight.hpp"
 
@@ -68,6 +70,42 @@ struct GradientPairSum {
     if (!Corrected) return gradient_standard(sum, n0);
     return gradient_iribe_nakaza2011(moment, sum, n0, det_min, fell_back);
   }
+};
+
+/// Pair functor of khayyer_gotoh2008: sum_j [(p_i + p_j) - (phat_i +
+/// phat_j)] r_ij w / r^2, with phat of every particle from a pass of
+/// MinimumPressure before (the neighbour's own shift, not i's, enters).
+template <int D>
+struct KhayyerGotohPairSum {
+  Real re;
+  exec::View<const Real> pressure;
+  exec::View<const Real> p_hat;
+  Real p_i, p_hat_i;
+  Vec<D> sum = Vec<D>::zero();
+  MPS_HD Real weight_radius() const { return re; }
+  static constexpr bool kBlockWeights = true;  ///< blocked host loop (neighbor_loop.hpp)
+
+  /// The gathers of p_j and phat_j, then the quotients (as GradientPairSum).
+  struct Prepared {
+    Real term[kPairBlock];
+  };
+  template <int L>
+  MPS_HD void prepare(const Index* j, const Real* r2, const Real* w, Prepared& q) const {
+    Real dp[L];
+    for (int t = 0; t < L; ++t) {
+      const std::size_t k = static_cast<std::size_t>(j[t]);
+      dp[t] = khayyer_gotoh_pair_difference(p_i, pressure[k], p_hat_i, p_hat[k]);
+    }
+    for (int t = 0; t < L; ++t) q.term[t] = gradient_pair_scale(r2[t], w[t], dp[t]);
+  }
+
+  MPS_HD void operator()(Index, const Vec<D>& rij, Real, Real w, const Prepared& q, int t) {
+    if (w <= Real(0)) return;
+    sum += rij * q.term[t];
+  }
+
+  /// d/n0 times the sum: the normalisation of the standard gradient.
+  MPS_HD Vec<D> gradient(Real n0) const { return gradient_standard(sum, n0); }
 };
 
 }  // namespace mps::kernels

@@ -77,10 +77,22 @@ void young_laplace_pressure(exec::Backend b, ParticleView<D> p, Real sigma,
 /// re_gradient) found in the same pass over i's neighbours (a second pass
 /// over them, from cache, instead of a kernel of its own); fallback[i] = 1
 /// where iribe_nakaza2011 fell back to the standard gradient. Returns the count.
+/// khayyer_gotoh2008 reads every particle's shift from p_hat instead
+/// (minimum_pressure, then the ghosts refreshed), as many entries as the
+/// particles the list names; the other models ignore it.
 template <int D>
 std::size_t pressure_gradient(exec::Backend b, ParticleView<D> p, NeighborList nl,
                               const SolverParams& s, const SchemeConstants& c,
-                              exec::View<Vec<D>> grad, exec::View<std::uint8_t> fallback);
+                              exec::View<Vec<D>> grad, exec::View<std::uint8_t> fallback,
+                              exec::View<const Real> p_hat = {});
+
+/// p_hat[i] for every particle of p: the minimum-pressure shift of
+/// pressure_gradient (min of p_i and its non-dummy neighbours' p within
+/// re_gradient; with fuerstenau2020 no dry wall, and p_i itself at the free
+/// surface), which khayyer_gotoh2008 needs at i's neighbours too.
+template <int D>
+void minimum_pressure(exec::Backend b, ParticleView<D> p, NeighborList nl, const SolverParams& s,
+                      const SchemeConstants& c, exec::View<Real> p_hat);
 
 /// u += dt a', r += dt^2 a' with a' = -grad / rho, fluid only.
 template <int D>

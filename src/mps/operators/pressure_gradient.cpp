@@ -55,13 +55,71 @@ std::size_t gradient_loop(exec::Backend b, ParticleView<D> p, NeighborList nl,
       });
 }
 
+/// phat_i of every particle (walls included: they are neighbours), by the
+/// rule gradient_loop applies in its first visit, for khayyer_gotoh2008,
+/// whose pair term reads the neighbour's phat_j as well as i's own.
+template <int D, class Filter>
+void minimum_pressure_loop(exec::Backend b, ParticleView<D> p, NeighborList nl,
+                           const SchemeConstants& c, bool surface_own_pressure, Filter filter,
+                           exec::View<Real> p_hat) {
+  const Real re2 = c.re_gradient * c.re_gradient;
+  exec::parallel_for(
+      b, "minimum_pressure", p.n, MPS_LAMBDA(std::size_t i) {
+        kernels::MinimumPressure shift{p.pressure, p.pressure[i]};
+        if (!p.is_dummy(i) && !(surface_own_pressure && p.surface[i] != 0))
+          for_each_neighbor(p, nl, i, re2, filter, shift);
+        p_hat[i] = shift.min;
+      });
+}
+
+/// khayyer_gotoh2008: the pair sum with the symmetric bracket. Every pair
+/// the filter admits is seen from both ends with the same bracket, so the
+/// fluid-fluid forces cancel; no fall-back.
+template <int D, class Filter>
+std::size_t khayyer_gotoh_loop(exec::Backend b, ParticleView<D> p, NeighborList nl,
+                               const SchemeConstants& c, Filter filter,
+                               exec::View<const Real> p_hat, exec::View<Vec<D>> grad,
+                               exec::View<std::uint8_t> fallback) {
+  const Real re = c.re_gradient;
+  const Real re2 = re * re;
+  const Real n0 = c.n0_gradient;
+  exec::parallel_for(
+      b, "gradient_khayyer_gotoh2008", p.n, MPS_LAMBDA(std::size_t i) {
+        fallback[i] = 0;
+        if (!p.is_fluid(i)) {
+          grad[i] = Vec<D>::zero();
+          return;
+        }
+        kernels::KhayyerGotohPairSum<D> sum{re, p.pressure, p_hat, p.pressure[i], p_hat[i]};
+        for_each_neighbor(p, nl, i, re2, filter, sum);
+        grad[i] = sum.gradient(n0);
+      });
+  return 0;
+}
+
 }  // namespace detail
+
+template <int D>
+void minimum_pressure(exec::Backend b, ParticleView<D> p, NeighborList nl, const SolverParams& s,
+                      const SchemeConstants& c, exec::View<Real> p_hat) {
+  if (s.surface_tension_model == SurfaceTensionModel::fuerstenau2020)
+    detail::minimum_pressure_loop<D>(b, p, nl, c, true, detail::WetNeighbor{}, p_hat);
+  else
+    detail::minimum_pressure_loop<D>(b, p, nl, c, false, NonDummyNeighbor{}, p_hat);
+}
 
 template <int D>
 std::size_t pressure_gradient(exec::Backend b, ParticleView<D> p, NeighborList nl,
                               const SolverParams& s, const SchemeConstants& c,
-                              exec::View<Vec<D>> grad, exec::View<std::uint8_t> fallback) {
+                              exec::View<Vec<D>> grad, exec::View<std::uint8_t> fallback,
+                              exec::View<const Real> p_hat) {
   const Real dm = s.gradient_det_min;
+  if (s.gradient == Gradient::khayyer_gotoh2008) {
+    if (s.surface_tension_model == SurfaceTensionModel::fuerstenau2020)
+      return detail::khayyer_gotoh_loop<D>(b, p, nl, c, detail::WetNeighbor{}, p_hat, grad,
+                                           fallback);
+    return detail::khayyer_gotoh_loop<D>(b, p, nl, c, NonDummyNeighbor{}, p_hat, grad, fallback);
+  }
   if (s.surface_tension_model == SurfaceTensionModel::fuerstenau2020) {
     const detail::WetNeighbor wet{};
     if (s.gradient == Gradient::iribe_nakaza2011)
@@ -74,11 +132,17 @@ std::size_t pressure_gradient(exec::Backend b, ParticleView<D> p, NeighborList n
   return detail::gradient_loop<D, false>(b, p, nl, c, dm, false, any, grad, fallback);
 }
 
+template void minimum_pressure<2>(exec::Backend, ParticleView<2>, NeighborList, const SolverParams&,
+                                  const SchemeConstants&, exec::View<Real>);
+template void minimum_pressure<3>(exec::Backend, ParticleView<3>, NeighborList, const SolverParams&,
+                                  const SchemeConstants&, exec::View<Real>);
 template std::size_t pressure_gradient<2>(exec::Backend, ParticleView<2>, NeighborList,
                                           const SolverParams&, const SchemeConstants&,
-                                          exec::View<Vec<2>>, exec::View<std::uint8_t>);
+                                          exec::View<Vec<2>>, exec::View<std::uint8_t>,
+                                          exec::View<const Real>);
 template std::size_t pressure_gradient<3>(exec::Backend, ParticleView<3>, NeighborList,
                                           const SolverParams&, const SchemeConstants&,
-                                          exec::View<Vec<3>>, exec::View<std::uint8_t>);
+                                          exec::View<Vec<3>>, exec::View<std::uint8_t>,
+                                          exec::View<const Real>);
 
 }  // namespace mps::ops

@@ -307,8 +307,16 @@ StepReport Solver<D>::step() {
   }
   refresh(particles_.pressure);
 
+  // khayyer_gotoh2008 reads the neighbours' minimum-pressure shift: a pass
+  // of its own, and the ghosts' values refreshed like a field.
+  exec::View<const Real> p_hat{};
+  if (params_.gradient == Gradient::khayyer_gotoh2008) {
+    ops::minimum_pressure(b, p, nl, params_, constants_, real_scratch_.view());
+    refresh(real_scratch_);
+    p_hat = real_scratch_.cview();
+  }
   rep.gradient_fallbacks = static_cast<std::size_t>(global_sum(double(ops::pressure_gradient(
-      b, p, nl, params_, constants_, vec_scratch_.view(), flag_scratch_.view()))));
+      b, p, nl, params_, constants_, vec_scratch_.view(), flag_scratch_.view(), p_hat))));
   ops::correct(b, p, vec_scratch_.cview(), params_.density, dt);
   refresh(particles_.pos);
   refresh(particles_.vel);

@@ -1,0 +1,23 @@
+#pragma once
+// The CMPS gradient of Khayyer & Gotoh (2008), "Development of CMPS method
+// for accurate water-surface tracking in breaking waves", Coastal Eng. J.
+// 50(2) 179-207:
+//   <grad p>_i = d/n0 sum_j [(p_i + p_j) - (phat_i + phat_j)] r_ij / |r_ij|^2 w_ij,
+// phat the minimum-pressure shift of each particle (gradient_pairs.hpp,
+// MinimumPressure). The bracket is symmetric in i and j and r_ij is not, so
+// the pair force on i is minus the one on j: the pressure forces between
+// fluid particles cancel and a free body keeps its linear momentum. The
+// standard gradient's (p_j - phat_i) and the corrected one's matrix are not
+// symmetric, and their pair forces do not cancel.
+#include "mps/core/vec.hpp"
+
+namespace mps::kernels {
+
+/// The symmetric bracket (p_i + p_j) - (phat_i + phat_j). Written in this
+/// order, it is the same number seen from i and from j (IEEE addition
+/// commutes), so the pair forces cancel to the bit before the sums.
+MPS_HD inline Real khayyer_gotoh_pair_difference(Real pi, Real pj, Real phat_i, Real phat_j) {
+  return (pi + pj) - (phat_i + phat_j);
+}
+
+}  // namespace mps::kernels
