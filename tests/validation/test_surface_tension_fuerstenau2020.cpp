@@ -48,6 +48,7 @@ struct RestSummary {
   double ke_late = 0;          ///< max kinetic energy over 5-10 t_c
   double ke_growth = 0;        ///< max over 5-10 t_c / max over 1-5 t_c
   double p_ratio = 0;          ///< time-mean interior pressure over the second half / theory
+  double size_ratio = 0;       ///< rms distance from the centroid, at the end / at the start
 };
 
 template <int D>
@@ -73,14 +74,22 @@ RestSummary drop_at_rest(DropSetup d, double capillary_times) {
     if (q.t > 5 * tc) s.ke_late = std::max(s.ke_late, q.kinetic);
   }
   s.p_ratio = r.p_interior_mean / r.dp_theory;
+  if (!r.samples.empty()) {
+    double first = 0, last = 0;
+    for (int k = 0; k < D; ++k) {
+      first += r.samples.front().rms[k] * r.samples.front().rms[k];
+      last += r.samples.back().rms[k] * r.samples.back().rms[k];
+    }
+    s.size_ratio = std::sqrt(last / first);
+  }
   s.ke_growth = s.ke_early > 0 ? s.ke_late / s.ke_early : 0;
   std::printf(
       "%dD R = %.0f l0 (%zu particles, R_eff %.3f mm), %.0f t_c = %.3f s: aspect max %.4f, "
       "Ca max %.2e (in the drop's frame %.2e; drift at the end %.2e, %.3g of the KE), KE max "
-      "1-5 t_c %.3e J, 5-10 t_c %.3e J (x %.2f), interior p %.4f of theory\n",
+      "1-5 t_c %.3e J, 5-10 t_c %.3e J (x %.2f), interior p %.4f of theory, rms radius x %.4f\n",
       D, d.radius / d.l0, r.particles, r.radius_eff * 1e3, capillary_times, d.end_time,
       s.aspect_max, s.capillary_max, s.capillary_frame, s.drift_end, s.drift_share, s.ke_early,
-      s.ke_late, s.ke_growth, s.p_ratio);
+      s.ke_late, s.ke_growth, s.p_ratio, s.size_ratio);
   return s;
 }
 
@@ -119,8 +128,9 @@ TEST(Fuerstenau2020, DropAtRest3D_R10_KhayyerGotoh2008) {
 /// The absolute interior pressure: the time mean over [1.5, 3] t_c of the
 /// mean pressure of the fluid off the free surface, against (d - 1) sigma / R.
 template <int D>
-void check_laplace(double r_over_l0) {
+void check_laplace(double r_over_l0, Gradient g = SolverParams{}.gradient) {
   DropSetup d = fuerstenau_drop(D, r_over_l0);
+  d.gradient = g;
   const double tc = capillary_time(d, d.radius);
   d.end_time = static_cast<Real>(3 * tc);
   d.average_from = static_cast<Real>(1.5 * tc);
@@ -149,13 +159,23 @@ TEST(Fuerstenau2020, LaplacePressure3D_R10) {
 TEST(Fuerstenau2020, LaplacePressure3D_R16) {
   check_laplace<3>(16);
 }
+// khayyer_gotoh2008: its pair terms see only p - p_hat, never the level of
+// p, so the Dirichlet value sigma kappa no longer holds the drop together
+// (docs/validation.md, "Drops (fuerstenau2020)").
+TEST(Fuerstenau2020, LaplacePressure2D_R10_KhayyerGotoh2008) {
+  check_laplace<2>(10, Gradient::khayyer_gotoh2008);
+}
+TEST(Fuerstenau2020, LaplacePressure3D_R10_KhayyerGotoh2008) {
+  check_laplace<3>(10, Gradient::khayyer_gotoh2008);
+}
 
 /// Mode-2 period (measured_period, the kondo2007 validation's measure) against
 /// Rayleigh-Lamb, omega^2 = 6 sigma / (rho R^3) in 2D and 8 sigma / (rho R^3)
 /// in 3D; the ellipse of semi-axes R(1 + e), R/(1 + e), e = 0.1.
 template <int D>
-double oscillation_ratio(double r_over_l0) {
+double oscillation_ratio(double r_over_l0, Gradient g = SolverParams{}.gradient) {
   DropSetup d = fuerstenau_drop(D, r_over_l0);
+  d.gradient = g;
   d.jitter = 0;
   const double t_theory = set_mode2_ellipse(d, r_over_l0 * d.l0, 0.1);
   d.nu = 1e-5;
@@ -174,6 +194,9 @@ double oscillation_ratio(double r_over_l0) {
 TEST(Fuerstenau2020, RayleighLamb2D) {
   EXPECT_NEAR(oscillation_ratio<2>(10), 1.0, 0.05);
   EXPECT_NEAR(oscillation_ratio<2>(16), 1.0, 0.05);
+}
+TEST(Fuerstenau2020, RayleighLamb2D_KhayyerGotoh2008) {
+  EXPECT_NEAR(oscillation_ratio<2>(16, Gradient::khayyer_gotoh2008), 1.0, 0.05);
 }
 TEST(Fuerstenau2020, RayleighLamb3D) {
   EXPECT_NEAR(oscillation_ratio<3>(8), 1.0, 0.10);
