@@ -74,6 +74,9 @@ inline std::optional<double> label_bytes_per_call(const std::string& label, cons
   // i's neighbours is served from cache)
   if (label == "gradient_standard" || label == "gradient_iribe_nakaza2011")
     return list + n * (v + r + kind) + n * (v + 1);
+  // khayyer_gotoh2008: p_hat in a pass of its own, then read beside p
+  if (label == "minimum_pressure") return list + n * (v + r + kind) + n * r;
+  if (label == "gradient_khayyer_gotoh2008") return list + n * (v + 2 * r + kind) + n * (v + 1);
   if (label == "correct") return n * (kind + v + 4 * v);
   if (label == "speed_sums") return n * (v + kind);
   if (label == "check_finite") return n * (2 * v + r);

@@ -644,7 +644,7 @@ void linear_field_errors(exec::Backend b, double jitter, double err[3]) {
 // lattice's ~1e2 |a| l0 differences). On a jittered lattice (10 % of l0)
 // none is exact: the standard and the corrected ones err by the shift's
 // (p_i - p_hat_i) sum_j r_ij w / r^2, khayyer_gotoh2008 still misses the
-// gradient (error about 1, printed). docs/validation.md gives the numbers.
+// gradient (error about 2 here, printed). docs/validation.md gives the numbers.
 template <int D>
 void expect_linear_field_accuracy(exec::Backend b) {
   double perfect[3], jittered[3];

@@ -109,8 +109,8 @@ std::vector<P> scheme_params() {
            {"iribe_nakaza2011", Gradient::iribe_nakaza2011},
            {"khayyer_gotoh2008", Gradient::khayyer_gotoh2008}},
           "pressure gradient: minimum-pressure standard, Iribe & Nakaza 2011 corrected, or the "
-          "CMPS gradient of Khayyer & Gotoh 2008 (symmetric pair terms: conserves linear "
-          "momentum; docs/validation.md)"),
+          "CMPS gradient of Khayyer & Gotoh 2008 (antisymmetric pair forces: conserves linear "
+          "momentum, but a linear field has no gradient in it; docs/validation.md)"),
       choice<Case, SurfaceTensionModel>(
           "scheme.surface_tension", MPS_FIELD(solver.surface_tension_model),
           {{"none", SurfaceTensionModel::none},

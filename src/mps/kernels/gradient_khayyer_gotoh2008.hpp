@@ -9,6 +9,11 @@
 // fluid particles cancel and a free body keeps its linear momentum. The
 // standard gradient's (p_j - phat_i) and the corrected one's matrix are not
 // symmetric, and their pair forces do not cancel.
+// The price: the bracket is (p_i - phat_i) + (p_j - phat_j), and for a
+// linear field on a perfect lattice p - phat is the same at every particle,
+// so the gradient of a linear field is zero. The forces see p - phat only,
+// never the level of p; every one is repulsive (docs/validation.md, "The
+// momentum-conserving gradient, khayyer_gotoh2008").
 #include "mps/core/vec.hpp"
 
 namespace mps::kernels {
