@@ -9,11 +9,11 @@ the run's summary.json), the CPU seconds of the process (all threads: on a
 shared machine the wall time also holds the waits for a core), and the
 median of each over the repeats.
 
-The peer figures it is compared with (docs/performance.md) are MPS-Basic,
-the Koshizuka-Shibata laboratory's open MPS code (commit 334886f, serial
-Release build, its own dam-break case at the same a/l0, fixed dt = 2e-4 s):
-288 s for this problem, 41 k particle-steps per second, measured by the
-issue's author on an Intel Xeon at 2.0 GHz, not on this machine.
+The peer it is compared with is MPS-Basic, the Koshizuka-Shibata
+laboratory's open MPS code (commit 334886f, serial Release build, its own
+dam-break case at the same a/l0, fixed dt = 2e-4 s): docs/performance.md,
+"Against the peer (item 5)", gives its build, its settings and the
+interleaved runs of both codes on one machine.
 
     bench/peer_dam_break_2d.py --mps build/bin/mps --threads 1 2 --repeats 3 \\
         --json docs/data/peer_dam_break_2d.json
