@@ -626,9 +626,8 @@ bool setup_for(exec::Backend b, const MultigridOptions& o,
 }
 
 template <class T>
-void apply_for(exec::Backend b, const MultigridOptions& o,
-               MultigridPreconditioner::Hierarchy<T>& h, exec::View<const Real> r,
-               exec::View<Real> z) {
+void apply_for(exec::Backend b, const MultigridOptions& o, MultigridPreconditioner::Hierarchy<T>& h,
+               exec::View<const Real> r, exec::View<Real> z) {
   if constexpr (std::is_same_v<T, Real>) {
     cycle<T>(b, o, h, 0, r, z);
   } else {
