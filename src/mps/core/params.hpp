@@ -112,7 +112,7 @@ struct SolverParams {
   // pressure solve
   PpeSolver ppe_solver = PpeSolver::automatic;
   Preconditioner preconditioner = Preconditioner::multigrid;
-  MultigridPrecision multigrid_precision = MultigridPrecision::single_precision;
+  MultigridPrecision multigrid_precision = MultigridPrecision::double_precision;
   Real ppe_tolerance = 1.0e-8;  ///< relative residual ||r|| / ||b||
   int ppe_max_iterations = 2000;
   int ppe_max_failures = 5;    ///< consecutive unconverged solves before the run stops

@@ -237,9 +237,10 @@ std::vector<P> ppe_params() {
           "ppe.multigrid_precision", MPS_FIELD(solver.multigrid_precision),
           {{"single", MultigridPrecision::single_precision},
            {"double", MultigridPrecision::double_precision}},
-          "arithmetic of the multigrid cycle and its coarse matrices: single (float: the "
-          "cycle reads about a third fewer bytes) or double; the CG around it, and so the "
-          "tolerance the solution meets, stays in double (docs/performance.md)"),
+          "arithmetic of the multigrid cycle and its coarse matrices: double, or single "
+          "(float: the cycle reads about a third fewer bytes, 8-10 % off a 1 M-particle step); "
+          "the CG around it, and so the tolerance the solution meets, stays in double "
+          "(docs/performance.md)"),
       real<Case>("ppe.tolerance", MPS_FIELD(solver.ppe_tolerance), "",
                  "relative residual ||r|| / ||b|| at which the solve stops")
           .gt(0)

@@ -81,7 +81,9 @@ struct MultigridOptions {
   std::size_t coarsest_rows = 256;  ///< stop coarsening at or below this many rows
   std::size_t dense_limit = 2048;   ///< largest coarsest level solved by dense Cholesky
   CoarsestSolve coarsest_solve = CoarsestSolve::automatic;
-  CyclePrecision precision = CyclePrecision::double_precision;
+  /// The CG's own precision unless asked otherwise (the solver asks single).
+  CyclePrecision precision = sizeof(Real) == sizeof(float) ? CyclePrecision::single_precision
+                                                           : CyclePrecision::double_precision;
   int max_levels = 20;
 };
 
