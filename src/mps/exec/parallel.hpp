@@ -127,13 +127,18 @@ T reduce_range(std::size_t begin, std::size_t end, const F& f, const Op& op, con
   return op(op(a0, a1), op(a2, a3));
 }
 
+/// Host loops of at most this many iterations run on the calling thread:
+/// the fork and join of a parallel region costs microseconds, more than a
+/// short pass (the multigrid's coarse levels, the small cases' vectors).
+constexpr std::size_t kHostSerialBelow = 1024;
+
 /// Deterministic for a fixed thread count: each thread reduces a fixed
 /// contiguous block and the partials are combined in thread order.
 template <class T, class F, class Op>
 T host_reduce(std::size_t n, F f, Op op, T init) {
 #if defined(_OPENMP)
   const int max_threads = omp_get_max_threads();
-  if (max_threads > 1 && n > 1024) {
+  if (max_threads > 1 && n > kHostSerialBelow) {
     std::vector<T> partial(static_cast<std::size_t>(max_threads), init);
     int used = 1;
 #pragma omp parallel
@@ -173,7 +178,7 @@ void parallel_for(Backend b, const char* label, std::size_t n, F f) {
     return;
   }
 #if defined(_OPENMP)
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > detail::kHostSerialBelow)
 #endif
   for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) f(static_cast<std::size_t>(i));
 }
