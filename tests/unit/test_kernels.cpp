@@ -649,7 +649,8 @@ TEST_P(KernelsOnBackend, LaplacianOfQuadraticField) {
 }
 
 /// grad p at every particle of a free cluster (no wall, no dummy) through
-/// ops::minimum_pressure and ops::pressure_gradient, as the solver calls them.
+/// ops::minimum_pressure, ops::lowest_pressure and ops::pressure_gradient, as
+/// the solver calls them (one rank: the lowest pressure is the global one).
 template <int D>
 std::vector<Vec<D>> cluster_gradient(exec::Backend b, const ParticleSet<D>& host, Gradient g,
                                      SurfaceTensionModel st) {
@@ -665,8 +666,9 @@ std::vector<Vec<D>> cluster_gradient(exec::Backend b, const ParticleSet<D>& host
   exec::Buffer<Vec<D>> grad(b, p.size());
   exec::Buffer<std::uint8_t> fallback(b, p.size());
   ops::minimum_pressure<D>(b, p.view(), nb.list(), s, c, p_hat.view());
+  const Real p_min = ops::lowest_pressure<D>(b, p.view(), s);
   ops::pressure_gradient<D>(b, p.view(), nb.list(), s, c, grad.view(), fallback.view(),
-                            p_hat.cview());
+                            p_hat.cview(), p_min);
   return exec::to_host_vector(grad);
 }
 
@@ -689,7 +691,8 @@ double net_force_share(const std::vector<Vec<D>>& grad) {
 // pressures (uniform in [-500, 1500] Pa) and its outer layer flagged as free
 // surface (fuerstenau2020 takes differences to a surface particle's own
 // pressure there). khayyer_gotoh2008's pair terms are antisymmetric to the
-// bit (kernels/gradient_khayyer_gotoh2008.hpp), so the net force is only the
+// bit (kernels/gradient_khayyer_gotoh2008.hpp), and so are those of
+// khayyer_gotoh2008_global_min (the same bracket, one shift), so the net force is only the
 // rounding of the per-particle sums, at most a few tens of terms each of at
 // most |grad_i|-sized parts: 1e4 eps of sum |grad_i| bounds it with room.
 // The standard and corrected gradients are not antisymmetric: on this
@@ -711,14 +714,17 @@ void expect_cluster_momentum(exec::Backend b) {
     const char* name = st == SurfaceTensionModel::none ? "none" : "fuerstenau2020";
     const double kg =
         net_force_share<D>(cluster_gradient<D>(b, host, Gradient::khayyer_gotoh2008, st));
+    const double gm = net_force_share<D>(
+        cluster_gradient<D>(b, host, Gradient::khayyer_gotoh2008_global_min, st));
     const double sd = net_force_share<D>(cluster_gradient<D>(b, host, Gradient::standard, st));
     const double in =
         net_force_share<D>(cluster_gradient<D>(b, host, Gradient::iribe_nakaza2011, st));
     std::printf(
         "D = %d, surface tension %s, |sum grad| / sum |grad|: khayyer_gotoh2008 %.3g, "
-        "standard %.3g, iribe_nakaza2011 %.3g\n",
-        D, name, kg, sd, in);
+        "khayyer_gotoh2008_global_min %.3g, standard %.3g, iribe_nakaza2011 %.3g\n",
+        D, name, kg, gm, sd, in);
     EXPECT_LT(kg, 1e4 * eps) << "D " << D << " surface tension " << name;
+    EXPECT_LT(gm, 1e4 * eps) << "D " << D << " surface tension " << name;
     EXPECT_GT(sd, 1e-3) << "D " << D << " surface tension " << name;
     EXPECT_GT(in, 1e-3) << "D " << D << " surface tension " << name;
   }
@@ -733,7 +739,7 @@ TEST_P(KernelsOnBackend, KhayyerGotohConservesMomentumOfFreeCluster) {
 /// neighbours' neighbourhoods are whole (two radii inside the lattice), for
 /// p = 2000 Pa + a . x on a lattice jittered by `jitter` l0.
 template <int D>
-void linear_field_errors(exec::Backend b, double jitter, double err[3]) {
+void linear_field_errors(exec::Backend b, double jitter, double err[4]) {
   const int m = D == 2 ? 8 : 7;
   const Real l0 = 0.01;
   ParticleSet<D> host = lattice_particles<D>(m, l0, jitter, 23);
@@ -741,9 +747,9 @@ void linear_field_errors(exec::Backend b, double jitter, double err[3]) {
   for (int d = 0; d < D; ++d) a[d] = Real(7e4) * (Real(0.7) - Real(1.3) * d);
   for (std::size_t i = 0; i < host.size(); ++i)
     host.pressure.data()[i] = Real(2000) + dot(a, host.pos.data()[i]);
-  const Gradient models[3] = {Gradient::standard, Gradient::iribe_nakaza2011,
-                              Gradient::khayyer_gotoh2008};
-  for (int k = 0; k < 3; ++k) {
+  const Gradient models[4] = {Gradient::standard, Gradient::iribe_nakaza2011,
+                              Gradient::khayyer_gotoh2008, Gradient::khayyer_gotoh2008_global_min};
+  for (int k = 0; k < 4; ++k) {
     const std::vector<Vec<D>> g =
         cluster_gradient<D>(b, host, models[k], SurfaceTensionModel::none);
     err[k] = 0;
@@ -767,18 +773,25 @@ void linear_field_errors(exec::Backend b, double jitter, double err[3]) {
 // none is exact: the standard and the corrected ones err by the shift's
 // (p_i - p_hat_i) sum_j r_ij w / r^2, khayyer_gotoh2008 still misses the
 // gradient (error about 2 here, printed). docs/validation.md gives the numbers.
+// khayyer_gotoh2008_global_min's bracket is (p_j - p_i) + 2 (p_i - P) with
+// one P for all: the first part is the exact difference, and the second's
+// sum against r_ij w / r^2 vanishes on a perfect lattice but for round-off,
+// of the same 1e-12 order (p_i - P is at most the lattice's ~1e4 Pa span).
 template <int D>
 void expect_linear_field_accuracy(exec::Backend b) {
-  double perfect[3], jittered[3];
+  double perfect[4], jittered[4];
   linear_field_errors<D>(b, 0.0, perfect);
   linear_field_errors<D>(b, 0.1, jittered);
   EXPECT_LT(perfect[0], 1e-12) << "D " << D;
   EXPECT_LT(perfect[1], 1e-12) << "D " << D;
   EXPECT_NEAR(perfect[2], 1.0, 1e-9) << "D " << D;
+  EXPECT_LT(perfect[3], 1e-12) << "D " << D;
   std::printf(
       "D = %d, linear p, max |grad - a| / |a|: perfect lattice standard %.3g, "
-      "iribe_nakaza2011 %.3g, khayyer_gotoh2008 %.3g; jittered 0.1 l0: %.3g, %.3g, %.3g\n",
-      D, perfect[0], perfect[1], perfect[2], jittered[0], jittered[1], jittered[2]);
+      "iribe_nakaza2011 %.3g, khayyer_gotoh2008 %.3g, khayyer_gotoh2008_global_min %.3g; "
+      "jittered 0.1 l0: %.3g, %.3g, %.3g, %.3g\n",
+      D, perfect[0], perfect[1], perfect[2], perfect[3], jittered[0], jittered[1], jittered[2],
+      jittered[3]);
   EXPECT_GT(jittered[2], jittered[0]) << "D " << D;
 }
 

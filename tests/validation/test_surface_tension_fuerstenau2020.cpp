@@ -124,6 +124,15 @@ TEST(Fuerstenau2020, DropAtRest2D_R20_KhayyerGotoh2008) {
 TEST(Fuerstenau2020, DropAtRest3D_R10_KhayyerGotoh2008) {
   check_rest<3>(10, Gradient::khayyer_gotoh2008);
 }
+// The same bracket with one shift for every pair, the step's lowest
+// pressure: the pair forces still cancel, and a linear field keeps its
+// gradient (docs/validation.md, "Drops (fuerstenau2020)").
+TEST(Fuerstenau2020, DropAtRest2D_R10_GlobalMin) {
+  check_rest<2>(10, Gradient::khayyer_gotoh2008_global_min);
+}
+TEST(Fuerstenau2020, DropAtRest2D_R20_GlobalMin) {
+  check_rest<2>(20, Gradient::khayyer_gotoh2008_global_min);
+}
 
 /// The absolute interior pressure: the time mean over [1.5, 3] t_c of the
 /// mean pressure of the fluid off the free surface, against (d - 1) sigma / R.
@@ -168,6 +177,9 @@ TEST(Fuerstenau2020, LaplacePressure2D_R10_KhayyerGotoh2008) {
 TEST(Fuerstenau2020, LaplacePressure3D_R10_KhayyerGotoh2008) {
   check_laplace<3>(10, Gradient::khayyer_gotoh2008);
 }
+TEST(Fuerstenau2020, LaplacePressure2D_R10_GlobalMin) {
+  check_laplace<2>(10, Gradient::khayyer_gotoh2008_global_min);
+}
 
 /// Mode-2 period (measured_period, the kondo2007 validation's measure) against
 /// Rayleigh-Lamb, omega^2 = 6 sigma / (rho R^3) in 2D and 8 sigma / (rho R^3)
@@ -197,6 +209,9 @@ TEST(Fuerstenau2020, RayleighLamb2D) {
 }
 TEST(Fuerstenau2020, RayleighLamb2D_KhayyerGotoh2008) {
   EXPECT_NEAR(oscillation_ratio<2>(16, Gradient::khayyer_gotoh2008), 1.0, 0.05);
+}
+TEST(Fuerstenau2020, RayleighLamb2D_GlobalMin) {
+  EXPECT_NEAR(oscillation_ratio<2>(16, Gradient::khayyer_gotoh2008_global_min), 1.0, 0.05);
 }
 TEST(Fuerstenau2020, RayleighLamb3D) {
   EXPECT_NEAR(oscillation_ratio<3>(8), 1.0, 0.10);

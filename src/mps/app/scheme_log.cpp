@@ -57,6 +57,8 @@ const char* gradient_name(Gradient g) {
       return "iribe_nakaza2011";
     case Gradient::khayyer_gotoh2008:
       return "khayyer_gotoh2008";
+    case Gradient::khayyer_gotoh2008_global_min:
+      return "khayyer_gotoh2008_global_min";
   }
   return "?";
 }

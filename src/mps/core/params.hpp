@@ -18,10 +18,13 @@ enum class SourceTerm {
 
 /// Pressure-gradient models.
 enum class Gradient {
-  standard,          ///< Koshizuka, Nobe & Oka 1998, minimum-pressure shift (eq. 5)
-  iribe_nakaza2011,  ///< Iribe & Nakaza, JSCE B2 67 (2011) 36, corrected gradient (eq. 6)
-  khayyer_gotoh2008  ///< Khayyer & Gotoh, Coastal Eng. J. 50 (2008) 179, CMPS: pairwise
-                     ///< antisymmetric, conserves linear momentum
+  standard,           ///< Koshizuka, Nobe & Oka 1998, minimum-pressure shift (eq. 5)
+  iribe_nakaza2011,   ///< Iribe & Nakaza, JSCE B2 67 (2011) 36, corrected gradient (eq. 6)
+  khayyer_gotoh2008,  ///< Khayyer & Gotoh, Coastal Eng. J. 50 (2008) 179, CMPS: pairwise
+                      ///< antisymmetric, conserves linear momentum
+  khayyer_gotoh2008_global_min  ///< CMPS's bracket with one shift for all pairs, the step's
+                                ///< lowest pressure: antisymmetric and exact for a linear
+                                ///< field on a lattice (docs/validation.md)
 };
 
 enum class SurfaceTensionModel {

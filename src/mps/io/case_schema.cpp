@@ -111,10 +111,13 @@ std::vector<P> scheme_params() {
           "scheme.gradient", MPS_FIELD(solver.gradient),
           {{"standard", Gradient::standard},
            {"iribe_nakaza2011", Gradient::iribe_nakaza2011},
-           {"khayyer_gotoh2008", Gradient::khayyer_gotoh2008}},
-          "pressure gradient: minimum-pressure standard, Iribe & Nakaza 2011 corrected, or the "
+           {"khayyer_gotoh2008", Gradient::khayyer_gotoh2008},
+           {"khayyer_gotoh2008_global_min", Gradient::khayyer_gotoh2008_global_min}},
+          "pressure gradient: minimum-pressure standard, Iribe & Nakaza 2011 corrected, the "
           "CMPS gradient of Khayyer & Gotoh 2008 (antisymmetric pair forces: conserves linear "
-          "momentum, but a linear field has no gradient in it; docs/validation.md)"),
+          "momentum, but a linear field has no gradient in it; docs/validation.md), or CMPS's "
+          "bracket with the step's lowest pressure as the one shift of every pair "
+          "(antisymmetric too, and exact for a linear field on a lattice)"),
       choice<Case, SurfaceTensionModel>(
           "scheme.surface_tension", MPS_FIELD(solver.surface_tension_model),
           {{"none", SurfaceTensionModel::none},

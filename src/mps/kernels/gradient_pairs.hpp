@@ -72,14 +72,26 @@ struct GradientPairSum {
   }
 };
 
+/// The shift of khayyer_gotoh2008_global_min: one value P for every
+/// particle, the step's lowest pressure, read like the p_hat view.
+struct UniformShift {
+  Real value;
+  MPS_HD Real operator[](std::size_t) const { return value; }
+};
+
 /// Pair functor of khayyer_gotoh2008: sum_j [(p_i + p_j) - (phat_i +
 /// phat_j)] r_ij w / r^2, with phat of every particle from a pass of
 /// MinimumPressure before (the neighbour's own shift, not i's, enters).
-template <int D>
+/// With Shift = UniformShift it is khayyer_gotoh2008_global_min, the
+/// bracket (p_i + p_j) - (P + P): still symmetric, so the pair forces
+/// cancel, and on a perfect lattice the 2 (p_i - P) sum_j r_ij w / r^2 part
+/// vanishes, so a linear field's gradient is exact, where khayyer_gotoh2008's
+/// p - phat, the same at every particle, hides it.
+template <int D, class Shift = exec::View<const Real>>
 struct KhayyerGotohPairSum {
   Real re;
   exec::View<const Real> pressure;
-  exec::View<const Real> p_hat;
+  Shift p_hat;
   Real p_i, p_hat_i;
   Vec<D> sum = Vec<D>::zero();
   MPS_HD Real weight_radius() const { return re; }

@@ -86,11 +86,19 @@ void young_laplace_pressure(exec::Backend b, ParticleView<D> p, Real sigma,
 /// khayyer_gotoh2008 reads every particle's shift from p_hat instead
 /// (minimum_pressure, then the ghosts refreshed), as many entries as the
 /// particles the list names; the other models ignore it.
+/// khayyer_gotoh2008_global_min takes p_min, the one shift of every pair
+/// (lowest_pressure, reduced over the ranks); the others ignore it.
 template <int D>
 std::size_t pressure_gradient(exec::Backend b, ParticleView<D> p, NeighborList nl,
                               const SolverParams& s, const SchemeConstants& c,
                               exec::View<Vec<D>> grad, exec::View<std::uint8_t> fallback,
-                              exec::View<const Real> p_hat = {});
+                              exec::View<const Real> p_hat = {}, Real p_min = 0);
+
+/// The lowest pressure of the particles the gradient reads (non-dummy; with
+/// fuerstenau2020 no dry wall), on this rank: khayyer_gotoh2008_global_min's
+/// shift once the minimum over the ranks is taken.
+template <int D>
+Real lowest_pressure(exec::Backend b, ParticleView<D> p, const SolverParams& s);
 
 /// p_hat[i] for every particle of p: the minimum-pressure shift of
 /// pressure_gradient (min of p_i and its non-dummy neighbours' p within

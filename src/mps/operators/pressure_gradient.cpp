@@ -1,3 +1,6 @@
+#include <limits>
+#include <type_traits>
+
 #include "mps/exec/parallel.hpp"
 #include "mps/kernels/gradient_pairs.hpp"
 #include "mps/neighbor/neighbor_loop.hpp"
@@ -74,23 +77,25 @@ void minimum_pressure_loop(exec::Backend b, ParticleView<D> p, NeighborList nl,
 
 /// khayyer_gotoh2008: the pair sum with the symmetric bracket. Every pair
 /// the filter admits is seen from both ends with the same bracket, so the
-/// fluid-fluid forces cancel; no fall-back.
-template <int D, class Filter>
+/// fluid-fluid forces cancel; no fall-back. Shift: the p_hat view, or
+/// kernels::UniformShift for khayyer_gotoh2008_global_min.
+template <int D, class Filter, class Shift>
 std::size_t khayyer_gotoh_loop(exec::Backend b, ParticleView<D> p, NeighborList nl,
-                               const SchemeConstants& c, Filter filter,
-                               exec::View<const Real> p_hat, exec::View<Vec<D>> grad,
-                               exec::View<std::uint8_t> fallback) {
+                               const SchemeConstants& c, Filter filter, Shift p_hat,
+                               exec::View<Vec<D>> grad, exec::View<std::uint8_t> fallback) {
   const Real re = c.re_gradient;
   const Real re2 = re * re;
   const Real n0 = c.n0_gradient;
+  constexpr bool uniform = std::is_same_v<Shift, kernels::UniformShift>;
   exec::parallel_for(
-      b, "gradient_khayyer_gotoh2008", p.n, MPS_LAMBDA(std::size_t i) {
+      b, uniform ? "gradient_khayyer_gotoh2008_global_min" : "gradient_khayyer_gotoh2008", p.n,
+      MPS_LAMBDA(std::size_t i) {
         fallback[i] = 0;
         if (!p.is_fluid(i)) {
           grad[i] = Vec<D>::zero();
           return;
         }
-        kernels::KhayyerGotohPairSum<D> sum{re, p.pressure, p_hat, p.pressure[i], p_hat[i]};
+        kernels::KhayyerGotohPairSum<D, Shift> sum{re, p.pressure, p_hat, p.pressure[i], p_hat[i]};
         for_each_neighbor(p, nl, i, re2, filter, sum);
         grad[i] = sum.gradient(n0);
       });
@@ -109,11 +114,29 @@ void minimum_pressure(exec::Backend b, ParticleView<D> p, NeighborList nl, const
 }
 
 template <int D>
+Real lowest_pressure(exec::Backend b, ParticleView<D> p, const SolverParams& s) {
+  const bool wet_only = s.surface_tension_model == SurfaceTensionModel::fuerstenau2020;
+  return exec::reduce_min<Real>(
+      b, "lowest_pressure", p.n, MPS_LAMBDA(std::size_t i) {
+        const bool admitted =
+            wet_only ? detail::WetNeighbor{}(p, static_cast<Index>(i)) : !p.is_dummy(i);
+        return admitted ? p.pressure[i] : std::numeric_limits<Real>::max();
+      });
+}
+
+template <int D>
 std::size_t pressure_gradient(exec::Backend b, ParticleView<D> p, NeighborList nl,
                               const SolverParams& s, const SchemeConstants& c,
                               exec::View<Vec<D>> grad, exec::View<std::uint8_t> fallback,
-                              exec::View<const Real> p_hat) {
+                              exec::View<const Real> p_hat, Real p_min) {
   const Real dm = s.gradient_det_min;
+  if (s.gradient == Gradient::khayyer_gotoh2008_global_min) {
+    const kernels::UniformShift shift{p_min};
+    if (s.surface_tension_model == SurfaceTensionModel::fuerstenau2020)
+      return detail::khayyer_gotoh_loop<D>(b, p, nl, c, detail::WetNeighbor{}, shift, grad,
+                                           fallback);
+    return detail::khayyer_gotoh_loop<D>(b, p, nl, c, NonDummyNeighbor{}, shift, grad, fallback);
+  }
   if (s.gradient == Gradient::khayyer_gotoh2008) {
     if (s.surface_tension_model == SurfaceTensionModel::fuerstenau2020)
       return detail::khayyer_gotoh_loop<D>(b, p, nl, c, detail::WetNeighbor{}, p_hat, grad,
@@ -136,13 +159,15 @@ template void minimum_pressure<2>(exec::Backend, ParticleView<2>, NeighborList, 
                                   const SchemeConstants&, exec::View<Real>);
 template void minimum_pressure<3>(exec::Backend, ParticleView<3>, NeighborList, const SolverParams&,
                                   const SchemeConstants&, exec::View<Real>);
+template Real lowest_pressure<2>(exec::Backend, ParticleView<2>, const SolverParams&);
+template Real lowest_pressure<3>(exec::Backend, ParticleView<3>, const SolverParams&);
 template std::size_t pressure_gradient<2>(exec::Backend, ParticleView<2>, NeighborList,
                                           const SolverParams&, const SchemeConstants&,
                                           exec::View<Vec<2>>, exec::View<std::uint8_t>,
-                                          exec::View<const Real>);
+                                          exec::View<const Real>, Real);
 template std::size_t pressure_gradient<3>(exec::Backend, ParticleView<3>, NeighborList,
                                           const SolverParams&, const SchemeConstants&,
                                           exec::View<Vec<3>>, exec::View<std::uint8_t>,
-                                          exec::View<const Real>);
+                                          exec::View<const Real>, Real);
 
 }  // namespace mps::ops

@@ -322,8 +322,12 @@ StepReport Solver<D>::step() {
     refresh(real_scratch_);
     p_hat = real_scratch_.cview();
   }
+  // khayyer_gotoh2008_global_min: one shift for every pair, on every rank.
+  Real p_min = 0;
+  if (params_.gradient == Gradient::khayyer_gotoh2008_global_min)
+    p_min = Real(-global_max(-double(ops::lowest_pressure(b, p, params_))));
   rep.gradient_fallbacks = static_cast<std::size_t>(global_sum(double(ops::pressure_gradient(
-      b, p, nl, params_, constants_, vec_scratch_.view(), flag_scratch_.view(), p_hat))));
+      b, p, nl, params_, constants_, vec_scratch_.view(), flag_scratch_.view(), p_hat, p_min))));
   ops::correct(b, p, vec_scratch_.cview(), params_.density, dt);
   refresh(particles_.pos);
   refresh(particles_.vel);
