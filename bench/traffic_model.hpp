@@ -77,6 +77,10 @@ inline std::optional<double> label_bytes_per_call(const std::string& label, cons
   // khayyer_gotoh2008: p_hat in a pass of its own, then read beside p
   if (label == "minimum_pressure") return list + n * (v + r + kind) + n * r;
   if (label == "gradient_khayyer_gotoh2008") return list + n * (v + 2 * r + kind) + n * (v + 1);
+  // khayyer_gotoh2008_global_min: one reduction for the shift, then p only
+  if (label == "lowest_pressure") return n * (r + kind);
+  if (label == "gradient_khayyer_gotoh2008_global_min")
+    return list + n * (v + r + kind) + n * (v + 1);
   if (label == "correct") return n * (kind + v + 4 * v);
   if (label == "speed_sums") return n * (v + kind);
   if (label == "check_finite") return n * (2 * v + r);
