@@ -5,7 +5,7 @@ target_link_libraries(mps_ppe PUBLIC mps_operators mps_kernels mps_neighbor)
 # g++ vectorises the four partial sums of a float row (csr_row_sum) into
 # 16-wide masked gathers, which made the single-precision smoother 1.5 times
 # slower than four scalar loads per step on the CPU measured
-# (docs/performance.md, "Single-precision cycle").
+# (docs/performance.md, "The pressure solve and the multigrid setup").
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(
     multigrid.cpp PROPERTIES COMPILE_OPTIONS

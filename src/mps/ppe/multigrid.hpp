@@ -45,12 +45,13 @@ namespace mps::ppe {
 
 /// The type of the hierarchy's matrices and of the cycle's arithmetic. The
 /// cycle reads every level's matrix twice per CG iteration (the smoothing
-/// before and after the coarse correction) and is bound by those bytes:
-/// single precision halves the values' share (12 -> 8 B per nonzero with
-/// the 4-byte column) and the vectors'. The CG around it stays in Real, so
-/// the solution's accuracy is the tolerance's; the single cycle is a fixed
-/// linear operator symmetric to float round-off, which CG tolerates (see
-/// docs/performance.md, "Single-precision cycle").
+/// before and after the coarse correction): single precision cuts those
+/// reads from 12 to 8 B per nonzero (with the 4-byte column) and halves the
+/// vectors', which made the solve 14-20 % faster at 1 M particles. The CG
+/// around it stays in Real, so the solution's accuracy is the tolerance's;
+/// the single cycle is a fixed linear operator symmetric to float
+/// round-off, which CG tolerates (docs/performance.md, "The pressure solve
+/// and the multigrid setup").
 enum class CyclePrecision {
   single_precision,
   double_precision,
