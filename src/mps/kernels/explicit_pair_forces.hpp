@@ -4,8 +4,10 @@
 // tension (on re_surface_tension), in one visit of each pair: they share
 // |r_ij|, and its square root is taken only for pairs inside one of the radii.
 #include <cmath>
+#include <type_traits>
 
 #include "mps/kernels/laplacian.hpp"
+#include "mps/kernels/pair_lanes.hpp"
 #include "mps/kernels/surface_tension_kondo2007.hpp"
 
 namespace mps::kernels {
@@ -29,6 +31,21 @@ struct ExplicitPairForces {
   MPS_HD void operator()(Index j, const Vec<D>&, Real, Real w) requires(!WithTension) {
     viscous.add_weighted(j, w);
   }
+
+#if !defined(__CUDA_ARCH__)
+  /// Without tension, the viscous sum in lanes on the host (neighbor_loop.hpp,
+  /// SumsInLanes): (u_j - u_i) w by component, zero where w = 0.
+  struct ViscousLanes {
+    RealLanes sum[D];
+  };
+  using Lanes = std::conditional_t<WithTension, void, ViscousLanes>;
+  void add_block(ViscousLanes& s, const PairLanes<D>& b) const requires(!WithTension) {
+    for (int d = 0; d < D; ++d) s.sum[d] += (b.gather(viscous.phi, d) - viscous.phi_i[d]) * b.w;
+  }
+  void merge(const ViscousLanes& s) requires(!WithTension) {
+    for (int d = 0; d < D; ++d) viscous.sum[d] += lane_sum(s.sum[d]);
+  }
+#endif
 
   MPS_HD void operator()(Index j, const Vec<D>& rij, Real r2) requires WithTension {
     const bool viscous_pair = within(r2, viscous.pair.radius2());

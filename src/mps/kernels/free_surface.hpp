@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "mps/core/vec.hpp"
+#include "mps/kernels/pair_lanes.hpp"
 #include "mps/kernels/weight.hpp"
 
 namespace mps::kernels {
@@ -28,25 +29,50 @@ struct WeightedOffsetSum {
   Real re;
   Vec<D> sum = Vec<D>::zero();
   MPS_HD Real weight_radius() const { return re; }
-  static constexpr bool kBlockWeights = true;  ///< blocked host loop (neighbor_loop.hpp)
   MPS_HD void operator()(Index, const Vec<D>& rij, Real, Real w) { sum += rij * w; }
+#if !defined(__CUDA_ARCH__)
+  struct Lanes {  ///< the host's lane loop (neighbor_loop.hpp, SumsInLanes)
+    RealLanes sum[D];
+  };
+  void add_block(Lanes& s, const PairLanes<D>& b) const {
+    for (int d = 0; d < D; ++d) s.sum[d] += b.d[d] * b.w;
+  }
+  void merge(const Lanes& s) {
+    for (int d = 0; d < D; ++d) sum[d] += lane_sum(s.sum[d]);
+  }
+#endif
 };
 
 /// Pair functor: the PND n_i = sum_j w and, WithOffsets, sum_j w r_ij, in
 /// one visit of the pairs within re (the PND and the surface test in one
-/// pass, ops::pnd_and_free_surface). Each sum in list order, as PndSum and
-/// WeightedOffsetSum form them.
+/// pass, ops::pnd_and_free_surface). Each sum in the order PndSum and
+/// WeightedOffsetSum form it.
 template <int D, bool WithOffsets>
 struct PndOffsetSum {
   Real re;
   Real n = 0;
   Vec<D> offsets = Vec<D>::zero();
   MPS_HD Real weight_radius() const { return re; }
-  static constexpr bool kBlockWeights = true;  ///< blocked host loop (neighbor_loop.hpp)
   MPS_HD void operator()(Index, const Vec<D>& rij, Real, Real w) {
     n += w;
     if constexpr (WithOffsets) offsets += rij * w;
   }
+#if !defined(__CUDA_ARCH__)
+  struct Lanes {  ///< the host's lane loop (neighbor_loop.hpp, SumsInLanes)
+    RealLanes n;
+    RealLanes offsets[D];
+  };
+  void add_block(Lanes& s, const PairLanes<D>& b) const {
+    s.n += b.w;
+    if constexpr (WithOffsets)
+      for (int d = 0; d < D; ++d) s.offsets[d] += b.d[d] * b.w;
+  }
+  void merge(const Lanes& s) {
+    n += lane_sum(s.n);
+    if constexpr (WithOffsets)
+      for (int d = 0; d < D; ++d) offsets[d] += lane_sum(s.offsets[d]);
+  }
+#endif
 };
 
 }  // namespace mps::kernels

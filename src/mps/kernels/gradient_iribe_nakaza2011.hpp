@@ -11,8 +11,10 @@
 
 namespace mps::kernels {
 
-/// The scale of a pair's outer product r_ij (x) r_ij in the moment matrix.
-MPS_HD inline Real iribe_nakaza_moment_scale(Real r2, Real w) {
+/// The scale of a pair's outer product r_ij (x) r_ij in the moment matrix
+/// (T: Real, or the host's kernels::RealLanes).
+template <class T>
+MPS_HD inline T iribe_nakaza_moment_scale(T r2, T w) {
   return w / r2;
 }
 

@@ -21,7 +21,8 @@ namespace mps::kernels {
 /// The symmetric bracket (p_i + p_j) - (phat_i + phat_j). Written in this
 /// order, it is the same number seen from i and from j (IEEE addition
 /// commutes), so the pair forces cancel to the bit before the sums.
-MPS_HD inline Real khayyer_gotoh_pair_difference(Real pi, Real pj, Real phat_i, Real phat_j) {
+template <class T>
+MPS_HD inline T khayyer_gotoh_pair_difference(T pi, T pj, T phat_i, T phat_j) {
   return (pi + pj) - (phat_i + phat_j);
 }
 

@@ -9,6 +9,7 @@
 #include "mps/kernels/gradient_iribe_nakaza2011.hpp"
 #include "mps/kernels/gradient_khayyer_gotoh2008.hpp"
 #include "mps/kernels/gradient_standard.hpp"
+#include "mps/kernels/pair_lanes.hpp"
 #include "mps/kernels/weight.hpp"
 
 namespace mps::kernels {
@@ -24,6 +25,22 @@ struct MinimumPressure {
     const Real pj = pressure[static_cast<std::size_t>(j)];
     if (pj < min) min = pj;
   }
+#if !defined(__CUDA_ARCH__)
+  /// In lanes (neighbor_loop.hpp, SumsInLanes): the same minimum in any order.
+  struct Lanes {
+    RealLanes min;
+  };
+  void start_lanes(Lanes& s) const { s.min = RealLanes{} + min; }
+  template <int D>
+  void add_block(Lanes& s, const PairLanes<D>& b) const {
+    const RealLanes pj = b.gather(pressure);
+    s.min = b.visit & (pj < s.min) ? pj : s.min;
+  }
+  void merge(const Lanes& s) {
+    for (int t = 0; t < kPairBlock; ++t)
+      if (s.min[t] < min) min = s.min[t];
+  }
+#endif
 };
 
 /// Pair functor: sum_j (p_j - p_hat_i) r_ij w / r^2 and, for the corrected
@@ -36,33 +53,37 @@ struct GradientPairSum {
   Vec<D> sum = Vec<D>::zero();
   Mat<D> moment = Mat<D>::zero();
   MPS_HD Real weight_radius() const { return re; }
-  static constexpr bool kBlockWeights = true;  ///< blocked host loop (neighbor_loop.hpp)
 
-  /// The pairs' two quotients, of gradient_pair_term and of
-  /// iribe_nakaza_add_moment, prepared by the neighbour loop for a block of
-  /// pairs at once (neighbor_loop.hpp, PreparesPairs): the gather of p_j
-  /// first, then the divisions in a loop that vectorises.
-  struct Prepared {
-    Real term[kPairBlock], moment[kPairBlock];
+  MPS_HD void operator()(Index j, const Vec<D>& rij, Real r2, Real w) {
+    if (w <= Real(0)) return;
+    sum += rij * gradient_pair_scale(r2, w, pressure[static_cast<std::size_t>(j)] - p_hat);
+    if (Corrected) add_outer(moment, rij, iribe_nakaza_moment_scale(r2, w));
+  }
+
+#if !defined(__CUDA_ARCH__)
+  /// In lanes (neighbor_loop.hpp, SumsInLanes): the same products as
+  /// gradient_pair_term and add_outer, lane by lane; a lane not visited adds
+  /// zeros (w = 0).
+  struct Lanes {
+    RealLanes sum[D];
+    RealLanes moment[D][D];
   };
-  template <int L>
-  MPS_HD void prepare(const Index* j, const Real* r2, const Real* w, Prepared& q) const {
-    Real dp[L];
-    for (int t = 0; t < L; ++t) dp[t] = pressure[static_cast<std::size_t>(j[t])] - p_hat;
-    for (int t = 0; t < L; ++t) {
-      q.term[t] = gradient_pair_scale(r2[t], w[t], dp[t]);
-      q.moment[t] = iribe_nakaza_moment_scale(r2[t], w[t]);
+  void add_block(Lanes& s, const PairLanes<D>& b) const {
+    const RealLanes term = gradient_pair_scale(b.r2, b.w, b.gather(pressure) - p_hat);
+    for (int d = 0; d < D; ++d) s.sum[d] += b.d[d] * term;
+    if constexpr (Corrected) {
+      const RealLanes scale = iribe_nakaza_moment_scale(b.r2, b.w);
+      for (int r = 0; r < D; ++r)
+        for (int c = 0; c < D; ++c) s.moment[r][c] += scale * b.d[r] * b.d[c];
     }
   }
-
-  /// w = weight_inside(|r_ij|, re) and lane t of q = prepare(...), from the
-  /// loop: the same operations as gradient_pair_term and
-  /// iribe_nakaza_add_moment.
-  MPS_HD void operator()(Index, const Vec<D>& rij, Real, Real w, const Prepared& q, int t) {
-    if (w <= Real(0)) return;
-    sum += rij * q.term[t];
-    if (Corrected) add_outer(moment, rij, q.moment[t]);
+  void merge(const Lanes& s) {
+    for (int d = 0; d < D; ++d) sum[d] += lane_sum(s.sum[d]);
+    if constexpr (Corrected)
+      for (int r = 0; r < D; ++r)
+        for (int c = 0; c < D; ++c) moment.a[r][c] += lane_sum(s.moment[r][c]);
   }
+#endif
 
   /// The gradient of the model; fell_back as in gradient_iribe_nakaza2011.
   MPS_HD Vec<D> gradient(Real n0, Real det_min, bool& fell_back) const {
@@ -95,26 +116,29 @@ struct KhayyerGotohPairSum {
   Real p_i, p_hat_i;
   Vec<D> sum = Vec<D>::zero();
   MPS_HD Real weight_radius() const { return re; }
-  static constexpr bool kBlockWeights = true;  ///< blocked host loop (neighbor_loop.hpp)
 
-  /// The gathers of p_j and phat_j, then the quotients (as GradientPairSum).
-  struct Prepared {
-    Real term[kPairBlock];
-  };
-  template <int L>
-  MPS_HD void prepare(const Index* j, const Real* r2, const Real* w, Prepared& q) const {
-    Real dp[L];
-    for (int t = 0; t < L; ++t) {
-      const std::size_t k = static_cast<std::size_t>(j[t]);
-      dp[t] = khayyer_gotoh_pair_difference(p_i, pressure[k], p_hat_i, p_hat[k]);
-    }
-    for (int t = 0; t < L; ++t) q.term[t] = gradient_pair_scale(r2[t], w[t], dp[t]);
-  }
-
-  MPS_HD void operator()(Index, const Vec<D>& rij, Real, Real w, const Prepared& q, int t) {
+  MPS_HD void operator()(Index j, const Vec<D>& rij, Real r2, Real w) {
     if (w <= Real(0)) return;
-    sum += rij * q.term[t];
+    const std::size_t k = static_cast<std::size_t>(j);
+    const Real dp = khayyer_gotoh_pair_difference(p_i, pressure[k], p_hat_i, p_hat[k]);
+    sum += rij * gradient_pair_scale(r2, w, dp);
   }
+
+#if !defined(__CUDA_ARCH__)
+  /// In lanes (neighbor_loop.hpp, SumsInLanes), as GradientPairSum.
+  struct Lanes {
+    RealLanes sum[D];
+  };
+  void add_block(Lanes& s, const PairLanes<D>& b) const {
+    const RealLanes dp = khayyer_gotoh_pair_difference(RealLanes{} + p_i, b.gather(pressure),
+                                                       RealLanes{} + p_hat_i, b.gather(p_hat));
+    const RealLanes term = gradient_pair_scale(b.r2, b.w, dp);
+    for (int d = 0; d < D; ++d) s.sum[d] += b.d[d] * term;
+  }
+  void merge(const Lanes& s) {
+    for (int d = 0; d < D; ++d) sum[d] += lane_sum(s.sum[d]);
+  }
+#endif
 
   /// d/n0 times the sum: the normalisation of the standard gradient.
   MPS_HD Vec<D> gradient(Real n0) const { return gradient_standard(sum, n0); }

@@ -8,8 +8,10 @@
 
 namespace mps::kernels {
 
-/// The scalar of the pair term, (p_j - phat_i) w / r^2.
-MPS_HD inline Real gradient_pair_scale(Real r2, Real w, Real dp) {
+/// The scalar of the pair term, (p_j - phat_i) w / r^2 (T: Real, or the
+/// host's kernels::RealLanes).
+template <class T>
+MPS_HD inline T gradient_pair_scale(T r2, T w, T dp) {
   return dp * w / r2;
 }
 

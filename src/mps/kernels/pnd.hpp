@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "mps/core/vec.hpp"
+#include "mps/kernels/pair_lanes.hpp"
 #include "mps/kernels/weight.hpp"
 
 namespace mps::kernels {
@@ -13,11 +14,20 @@ struct PndSum {
   Real re;
   Real n = 0;
   MPS_HD Real weight_radius() const { return re; }
-  static constexpr bool kBlockWeights = true;  ///< blocked host loop (neighbor_loop.hpp)
   template <int D>
   MPS_HD void operator()(Index, const Vec<D>&, Real, Real w) {
     n += w;
   }
+#if !defined(__CUDA_ARCH__)
+  struct Lanes {  ///< the host's lane loop (neighbor_loop.hpp, SumsInLanes)
+    RealLanes n;
+  };
+  template <int D>
+  void add_block(Lanes& s, const PairLanes<D>& b) const {
+    s.n += b.w;
+  }
+  void merge(const Lanes& s) { n += lane_sum(s.n); }
+#endif
 };
 
 }  // namespace mps::kernels

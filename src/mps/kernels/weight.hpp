@@ -8,11 +8,12 @@ namespace mps::kernels {
 
 /// w(r) for a pair the caller knows to be inside 0 < r <= re (the neighbour
 /// loop tests r^2 before the square root; at r = re it gives 0 as well).
-/// Templated on the number type so that the lattice sums (always in double)
-/// and the kernels (in Real) share this one definition.
+/// Templated on the number type so that the lattice sums (always in double),
+/// the kernels (in Real) and the host's lanes (kernels::RealLanes) share
+/// this one definition.
 template <class T>
 MPS_HD inline T weight_inside(T r, T re) {
-  return re / r - T(1);
+  return re / r - 1;
 }
 
 /// w(r), zero outside 0 < r < re.
@@ -21,9 +22,8 @@ MPS_HD inline T weight(T r, T re) {
   return (r > T(0) && r < re) ? weight_inside(r, re) : T(0);
 }
 
-/// Pairs per block of the host's neighbour loop (neighbor_loop.hpp): eight
-/// doubles are one AVX-512 register. Functors that prepare per-pair values
-/// for a block (the gradient's quotients) size their arrays with it.
+/// Pairs per block, the lanes of the host's neighbour loop (neighbor_loop.hpp,
+/// pair_lanes.hpp): eight doubles are one AVX-512 register.
 inline constexpr int kPairBlock = 8;
 
 /// Whether a pair at squared distance r2 is inside the radius (re2 = re^2).

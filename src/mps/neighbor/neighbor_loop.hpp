@@ -5,11 +5,13 @@
 // shared list is built for the largest radius in use; each caller passes its
 // own radius and a kind filter, and the functor sees only the pairs inside
 // both. Later tuning (warp per particle, shared-memory tiles) happens here
-// and nowhere else; the host's SIMD is here (blocks of kPairBlock pairs).
+// and nowhere else; the host's SIMD is here (lanes of kPairBlock pairs).
 #include <cmath>
 #include <cstddef>
+#include <type_traits>
 
 #include "mps/core/particle_set.hpp"
+#include "mps/kernels/pair_lanes.hpp"
 #include "mps/kernels/weight.hpp"
 #include "mps/neighbor/neighbor_search.hpp"
 
@@ -42,39 +44,30 @@ struct FluidNeighbor {
 /// A pair functor that weighs its pairs declares the radius of its weight,
 /// f.weight_radius(), and takes f(j, r_ij, r2, w) with
 /// w = kernels::weight_inside(sqrt(r2), weight_radius()): the loop computes
-/// w, so that on the host the square root and the division of a block of
+/// w, so that on the host the square roots and divisions of a block of
 /// pairs run as SIMD instructions. The value is the one the functor would
-/// compute itself (the same two IEEE operations), so results do not change.
+/// compute itself (the same two IEEE operations).
 template <class F>
 concept WeighsPairs = requires(const F& f) {
   f.weight_radius();
 };
 
-/// A weighing functor may also declare F::Prepared, what it computes per
-/// pair before summing (divisions, a gather), for a block of up to
-/// kernels::kPairBlock pairs, and f.prepare<L>(j, r2, w, q) that fills the
-/// first L of them; it is then called as f(j, r_ij, r2, w, q, t) for lane t.
-/// On the host the loop prepares a whole block at once (L = kPairBlock),
-/// so that those divisions vectorise too, on the device each pair alone
-/// (L = 1). prepare must not change f: it also runs for pairs that are not
-/// visited.
-template <class F>
-concept PreparesPairs = WeighsPairs<F> && requires {
-  typename F::Prepared;
-};
-
 using kernels::kPairBlock;
 
-/// The weighing functors that take the blocked host loop declare
-/// kBlockWeights: those whose pass the blocks made faster (the PND sums and
-/// the gradient). For the viscous term and the PPE fill the blocks measured
-/// 12-18 % slower than the per-pair loop (docs/performance.md): their time
-/// is not in the square root and the division, and the block's arrays only
-/// add stores and reloads; they weigh pair by pair.
+/// A functor may sum in lanes on the host (kernels/pair_lanes.hpp): it
+/// declares F::Lanes, its sums with one value per lane (zero when
+/// value-initialised), f.add_block(lanes, b), which adds every lane of a
+/// kernels::PairLanes<D> without a branch (a lane not visited carries w = 0,
+/// r2 = 1 and visit = 0), and f.merge(lanes), which adds the lanes to its
+/// own sums with kernels::lane_sum; f.start_lanes(lanes), where declared,
+/// sets lanes that do not start at zero (a minimum). Lane t sums the entries t, t + 8,
+/// t + 16, ... of i's list in list order, so a sum differs from the per-pair
+/// loop's only in the order of its additions: by at most 2 (N - 1) eps
+/// sum_j |term_j| over N pairs (NeighborLoop.LaneLoopMatchesPerPairLoopToRoundOff
+/// in tests/unit/test_kernels.cpp). A minimum is the same in any order.
+/// Each functor keeps its per-pair operator() as well, for the device.
 template <class F>
-concept BlocksPairs = WeighsPairs<F> && requires {
-  F::kBlockWeights;
-};
+concept SumsInLanes = requires { typename F::Lanes; } && !std::is_void_v<typename F::Lanes>;
 
 /// Calls f(j, r_ij, r2) (or f(j, r_ij, r2, w), see WeighsPairs) for each
 /// neighbour j of i that passes keep(p, j) and lies within 0 < r2 < radius2
@@ -83,12 +76,11 @@ concept BlocksPairs = WeighsPairs<F> && requires {
 /// every pair model divides by r.
 ///
 /// Each pair is one iteration, the kind tested before the distance (one
-/// byte before a position), except for a functor that weighs its pairs on
-/// the host: there the list is walked in blocks of kPairBlock, the
-/// positions and r2 of a block gathered, the weights of the whole block
-/// taken at once (g++ vectorises that loop: fixed trip count, no branch),
-/// then the pairs of the block that pass both tests visited in order. The
-/// weights of pairs that fail are computed and dropped.
+/// byte before a position), except for a functor that sums in lanes on the
+/// host (SumsInLanes): there the list is walked in blocks of kPairBlock,
+/// each block's positions loaded into vectors, its r2, visit mask and
+/// weights formed for all eight lanes at once (those of the lanes not
+/// visited are computed and dropped) and the block added without a branch.
 template <int D, class Filter, class F>
 MPS_HD inline void for_each_neighbor(const ParticleView<D>& p, const NeighborList& nl,
                                      std::size_t i, Real radius2, Filter keep, F& f_out) {
@@ -100,32 +92,37 @@ MPS_HD inline void for_each_neighbor(const ParticleView<D>& p, const NeighborLis
   const Offset begin = nl.offsets[i];
   const Offset end = nl.offsets[i + 1];
 #if !defined(__CUDA_ARCH__)
-  if constexpr (BlocksPairs<F>) {
+  if constexpr (SumsInLanes<F>) {
+    using kernels::LaneMask;
+    using kernels::RealLanes;
     constexpr int B = kPairBlock;
-    const Real re = f.weight_radius();
+    typename F::Lanes lanes{};
+    if constexpr (requires { f.start_lanes(lanes); }) f.start_lanes(lanes);
     for (Offset k0 = begin; k0 < end; k0 += B) {
       const int m = end - k0 < B ? static_cast<int>(end - k0) : B;
-      Index j[B];
-      Vec<D> rij[B];
-      Real r2[B], w[B];
-      for (int t = 0; t < B; ++t) {
-        // Lanes past the end repeat the block's first pair: defined values
-        // for the weights below, never visited.
-        j[t] = nl.index[t < m ? k0 + t : k0];
-        rij[t] = p.pos[j[t]] - xi;
-        r2[t] = norm2(rij[t]);
+      kernels::PairLanes<D> b;
+      for (int t = 0; t < B; ++t) b.j[t] = nl.index[t < m ? k0 + t : k0];
+      // Lanes past the end repeat the block's first entry: a defined
+      // position, never visited.
+      const LaneMask kept = kernels::make_lanes<LaneMask>(
+          [&](int t) { return t < m && keep(p, b.j[t]) ? -1 : 0; });
+      // The operations of p.pos[j] - xi and norm2, lane by lane.
+      RealLanes r2 = RealLanes{} + Real(0);
+      for (int d = 0; d < D; ++d) {
+        b.d[d] = b.gather(p.pos, d) - xi[d];
+        r2 += b.d[d] * b.d[d];
       }
-      for (int t = 0; t < B; ++t) w[t] = kernels::weight_inside(std::sqrt(r2[t]), re);
-      if constexpr (PreparesPairs<F>) {
-        typename F::Prepared q;
-        f.template prepare<B>(j, r2, w, q);
-        for (int t = 0; t < m; ++t)
-          if (kernels::within(r2[t], radius2) && keep(p, j[t])) f(j[t], rij[t], r2[t], w[t], q, t);
+      b.visit = kept & (r2 > Real(0)) & (r2 < radius2);
+      b.r2 = b.visit ? r2 : Real(1);
+      if constexpr (WeighsPairs<F>) {
+        const RealLanes root = kernels::make_lanes([&](int t) { return std::sqrt(b.r2[t]); });
+        b.w = b.visit ? kernels::weight_inside(root, RealLanes{} + f.weight_radius()) : Real(0);
       } else {
-        for (int t = 0; t < m; ++t)
-          if (kernels::within(r2[t], radius2) && keep(p, j[t])) f(j[t], rij[t], r2[t], w[t]);
+        b.w = RealLanes{} + Real(0);
       }
+      f.add_block(lanes, b);
     }
+    f.merge(lanes);
     f_out = f;
     return;
   }
@@ -136,12 +133,7 @@ MPS_HD inline void for_each_neighbor(const ParticleView<D>& p, const NeighborLis
     const Vec<D> rij = p.pos[j] - xi;
     const Real r2 = norm2(rij);
     if (!kernels::within(r2, radius2)) continue;
-    if constexpr (PreparesPairs<F>) {
-      const Real w = kernels::weight_inside(std::sqrt(r2), f.weight_radius());
-      typename F::Prepared q;
-      f.template prepare<1>(&j, &r2, &w, q);
-      f(j, rij, r2, w, q, 0);
-    } else if constexpr (WeighsPairs<F>)
+    if constexpr (WeighsPairs<F>)
       f(j, rij, r2, kernels::weight_inside(std::sqrt(r2), f.weight_radius()));
     else
       f(j, rij, r2);
