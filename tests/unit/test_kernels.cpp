@@ -22,6 +22,7 @@
 #include "kernel_launches.hpp"
 #include "mps/kernels/collision.hpp"
 #include "mps/kernels/divergence.hpp"
+#include "mps/kernels/explicit_pair_forces.hpp"
 #include "mps/kernels/free_surface.hpp"
 #include "mps/kernels/gradient_iribe_nakaza2011.hpp"
 #include "mps/kernels/gradient_pairs.hpp"
@@ -851,17 +852,41 @@ TEST_P(KernelsOnBackend, ForEachNeighborVisitsThePairsInsideRadiusAndFilter) {
   expect_neighbor_visits<3>(backend());
 }
 
-// The host's blocked neighbour loop (blocks of kPairBlock pairs, the
-// weights and the gradient's quotients of a block taken at once, in SIMD
-// where the build allows) against a plain per-pair loop over the same list
-// that calls the kernels' scalar definitions: bit-identical, because the
-// blocked loop performs the same IEEE operations on each pair and every sum
-// still runs in list order (-ffp-contract=off keeps g++ from fusing any of
-// them). A jittered lattice, every third particle a dummy, the list built
-// for 3.1 l0 and summed on 2.1 l0, so that the radius and the kind filter
-// both drop pairs inside blocks; list lengths are not multiples of 8.
+// The host's lane loop (neighbor_loop.hpp, SumsInLanes: blocks of
+// kPairBlock list entries, each lane summing every eighth entry, the lanes
+// added at the end) against a plain per-pair loop over the same list in list
+// order that calls the kernels' scalar definitions. Every pair term is the
+// same IEEE result in both (-ffp-contract=off keeps g++ from fusing a b + c);
+// only the order of the additions differs, and two orders of N terms each
+// lie within (N - 1) eps sum|term| of the exact sum, so they differ by at
+// most 2 (N - 1) eps sum|term|. The lanes sum the moment matrix's upper
+// triangle and mirror it, where the per-pair loop forms (s e_c) e_r below
+// the diagonal: one rounding more per term, 2 eps sum|term| more. The bound
+// used, (2 N + 4) eps sum|term|, covers both; a lane that added a pair
+// twice, dropped one or weighed it wrongly misses it by orders of
+// magnitude. The minimum pressure is exact in any order. A jittered
+// lattice, every third particle a dummy, the list built for 3.1 l0 and
+// summed on 2.1 l0, so that the radius and the kind filter both drop pairs
+// inside blocks; list lengths are not multiples of 8.
+struct RoundOffSum {
+  Real sum = 0, magnitude = 0;
+  int terms = 0;
+  void add(Real t) {
+    sum += t;
+    magnitude += std::abs(t);
+    ++terms;
+  }
+  Real bound() const {
+    return Real(2 * terms + 4) * std::numeric_limits<Real>::epsilon() * magnitude;
+  }
+};
+
+#define EXPECT_WITHIN_ROUND_OFF(lanes, ref, what, i)      \
+  EXPECT_LE(std::abs((lanes) - (ref).sum), (ref).bound()) \
+      << what << " of particle " << i << ": lanes " << (lanes) << ", list order " << (ref).sum
+
 template <int D>
-void expect_blocked_loop_bit_identical() {
+void expect_lane_loop_matches_per_pair_loop() {
   const Real l0 = 0.01, re = Real(2.1) * l0, re2 = re * re;
   ParticleSet<D> p = lattice_particles<D>(D == 2 ? 6 : 3, l0, 0.2, 11);
   std::mt19937 rng(5);
@@ -869,6 +894,7 @@ void expect_blocked_loop_bit_identical() {
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (i % 3 == 1) p.kind.data()[i] = kind_code(Kind::dummy);
     p.pressure.data()[i] = static_cast<Real>(1000 * u(rng));
+    for (int d = 0; d < D; ++d) p.vel.data()[i][d] = static_cast<Real>(u(rng));
   }
   NeighborSearch<D> nb(exec::Backend::host);
   nb.update(p, Real(3.1) * l0, true);
@@ -880,40 +906,59 @@ void expect_blocked_loop_bit_identical() {
     for_each_neighbor(v, nl, i, re2, AnyNeighbor{}, pnd);
     kernels::PndOffsetSum<D, true> both{re};
     for_each_neighbor(v, nl, i, re2, AnyNeighbor{}, both);
-    kernels::GradientPairSum<D, true> grad{re, v.pressure, v.pressure[i]};
+    kernels::MinimumPressure shift{v.pressure, v.pressure[i]};
+    for_each_neighbor(v, nl, i, re2, NonDummyNeighbor{}, shift);
+    kernels::GradientPairSum<D, true> grad{re, v.pressure, shift.min};
     for_each_neighbor(v, nl, i, re2, NonDummyNeighbor{}, grad);
+    kernels::ExplicitPairForces<D, false> visc{};
+    visc.viscous = {kernels::LaplacianPair{re}, v.vel, v.vel[i], Vec<D>::zero()};
+    for_each_neighbor(v, nl, i, re2, AnyNeighbor{}, visc);
 
-    Real n = 0;
-    Vec<D> offsets = Vec<D>::zero(), sum = Vec<D>::zero();
-    kernels::Mat<D> moment = kernels::Mat<D>::zero();
+    RoundOffSum n, offsets[D], sum[D], moment[D][D], viscous[D];
+    Real p_hat = v.pressure[i];
     for (Offset k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
-      const Index j = nl.index[static_cast<std::size_t>(k)];
-      const Vec<D> rij = v.pos[static_cast<std::size_t>(j)] - v.pos[i];
+      const std::size_t j = static_cast<std::size_t>(nl.index[static_cast<std::size_t>(k)]);
+      if (kernels::within(norm2(v.pos[j] - v.pos[i]), re2) && !v.is_dummy(j))
+        p_hat = std::min(p_hat, v.pressure[j]);
+    }
+    for (Offset k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
+      const std::size_t j = static_cast<std::size_t>(nl.index[static_cast<std::size_t>(k)]);
+      const Vec<D> rij = v.pos[j] - v.pos[i];
       const Real r2 = norm2(rij);
       if (!kernels::within(r2, re2)) continue;
       const Real w = kernels::weight_inside(std::sqrt(r2), re);
-      n += w;
-      offsets += rij * w;
+      n.add(w);
+      const Vec<D> du = v.vel[j] - v.vel[i];
+      for (int d = 0; d < D; ++d) {
+        offsets[d].add(rij[d] * w);
+        viscous[d].add(du[d] * w);
+      }
       ++visited;
-      if (v.is_dummy(static_cast<std::size_t>(j)) || w <= Real(0)) continue;
-      sum += kernels::gradient_pair_term(rij, r2, w,
-                                         v.pressure[static_cast<std::size_t>(j)] - v.pressure[i]);
-      kernels::iribe_nakaza_add_moment(moment, rij, r2, w);
+      if (v.is_dummy(j)) continue;
+      const Vec<D> term = kernels::gradient_pair_term(rij, r2, w, v.pressure[j] - p_hat);
+      const Real scale = kernels::iribe_nakaza_moment_scale(r2, w);
+      for (int d = 0; d < D; ++d) {
+        sum[d].add(term[d]);
+        for (int c = 0; c < D; ++c) moment[d][c].add(scale * rij[d] * rij[c]);
+      }
     }
-    ASSERT_EQ(pnd.n, n) << "particle " << i;
-    ASSERT_EQ(both.n, n) << "particle " << i;
+    ASSERT_EQ(shift.min, p_hat) << "particle " << i;
+    EXPECT_WITHIN_ROUND_OFF(pnd.n, n, "PND", i);
+    EXPECT_WITHIN_ROUND_OFF(both.n, n, "PND with the offsets", i);
     for (int d = 0; d < D; ++d) {
-      ASSERT_EQ(both.offsets[d], offsets[d]) << "particle " << i;
-      ASSERT_EQ(grad.sum[d], sum[d]) << "particle " << i;
-      for (int c = 0; c < D; ++c) ASSERT_EQ(grad.moment.a[d][c], moment.a[d][c]);
+      EXPECT_WITHIN_ROUND_OFF(both.offsets[d], offsets[d], "offset sum", i);
+      EXPECT_WITHIN_ROUND_OFF(grad.sum[d], sum[d], "gradient sum", i);
+      EXPECT_WITHIN_ROUND_OFF(visc.viscous.sum[d], viscous[d], "viscous sum", i);
+      for (int c = 0; c < D; ++c)
+        EXPECT_WITHIN_ROUND_OFF(grad.moment.a[d][c], moment[d][c], "moment", i);
     }
   }
   EXPECT_GT(visited, static_cast<int>(8 * p.size()));
 }
 
-TEST(NeighborLoop, BlockedHostLoopIsBitIdenticalToPerPairLoop) {
-  expect_blocked_loop_bit_identical<2>();
-  expect_blocked_loop_bit_identical<3>();
+TEST(NeighborLoop, LaneLoopMatchesPerPairLoopToRoundOff) {
+  expect_lane_loop_matches_per_pair_loop<2>();
+  expect_lane_loop_matches_per_pair_loop<3>();
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, KernelsOnBackend, test::all_backends(), test::backend_name);

@@ -30,7 +30,9 @@ struct MinimumPressure {
   struct Lanes {
     RealLanes min;
   };
-  void start_lanes(Lanes& s) const { s.min = RealLanes{} + min; }
+  void start_lanes(Lanes& s) const {
+    s.min = RealLanes{} + min;
+  }
   template <int D>
   void add_block(Lanes& s, const PairLanes<D>& b) const {
     const RealLanes pj = b.gather(pressure);
@@ -61,9 +63,10 @@ struct GradientPairSum {
   }
 
 #if !defined(__CUDA_ARCH__)
-  /// In lanes (neighbor_loop.hpp, SumsInLanes): the same products as
+  /// In lanes (neighbor_loop.hpp, SumsInLanes): the products of
   /// gradient_pair_term and add_outer, lane by lane; a lane not visited adds
-  /// zeros (w = 0).
+  /// zeros (w = 0). The moment matrix is symmetric, so its upper triangle
+  /// is summed and mirrored.
   struct Lanes {
     RealLanes sum[D];
     RealLanes moment[D][D];
@@ -74,14 +77,17 @@ struct GradientPairSum {
     if constexpr (Corrected) {
       const RealLanes scale = iribe_nakaza_moment_scale(b.r2, b.w);
       for (int r = 0; r < D; ++r)
-        for (int c = 0; c < D; ++c) s.moment[r][c] += scale * b.d[r] * b.d[c];
+        for (int c = r; c < D; ++c) s.moment[r][c] += scale * b.d[r] * b.d[c];
     }
   }
   void merge(const Lanes& s) {
     for (int d = 0; d < D; ++d) sum[d] += lane_sum(s.sum[d]);
     if constexpr (Corrected)
       for (int r = 0; r < D; ++r)
-        for (int c = 0; c < D; ++c) moment.a[r][c] += lane_sum(s.moment[r][c]);
+        for (int c = r; c < D; ++c) {
+          moment.a[r][c] += lane_sum(s.moment[r][c]);
+          if (c != r) moment.a[c][r] = moment.a[r][c];
+        }
   }
 #endif
 
@@ -141,7 +147,9 @@ struct KhayyerGotohPairSum {
 #endif
 
   /// d/n0 times the sum: the normalisation of the standard gradient.
-  MPS_HD Vec<D> gradient(Real n0) const { return gradient_standard(sum, n0); }
+  MPS_HD Vec<D> gradient(Real n0) const {
+    return gradient_standard(sum, n0);
+  }
 };
 
 }  // namespace mps::kernels

@@ -9,10 +9,12 @@
 namespace mps::kernels {
 
 /// The scalar of the pair term, (p_j - phat_i) w / r^2 (T: Real, or the
-/// host's kernels::RealLanes).
+/// host's kernels::RealLanes), as dp (w / r^2): the quotient is the
+/// corrected gradient's moment scale as well (iribe_nakaza_moment_scale),
+/// so one division serves both.
 template <class T>
 MPS_HD inline T gradient_pair_scale(T r2, T w, T dp) {
-  return dp * w / r2;
+  return dp * (w / r2);
 }
 
 /// The pair term (p_j - phat_i) r_ij w / r^2 that both gradient models sum.

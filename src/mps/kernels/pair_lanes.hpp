@@ -66,10 +66,12 @@ struct PairLanes {
   }
 };
 
-/// The sum of the lanes, always in the same order (a pairwise tree), so
-/// that results are deterministic.
+/// The sum of the lanes, always in the same order, so that results are
+/// deterministic: the upper half onto the lower (one vector addition), then
+/// the same again.
 inline Real lane_sum(const RealLanes& s) {
-  return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]));
+  const Real a0 = s[0] + s[4], a1 = s[1] + s[5], a2 = s[2] + s[6], a3 = s[3] + s[7];
+  return (a0 + a2) + (a1 + a3);
 }
 
 static_assert(kPairBlock == 8, "lane_sum adds eight lanes");

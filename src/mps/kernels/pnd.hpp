@@ -26,7 +26,9 @@ struct PndSum {
   void add_block(Lanes& s, const PairLanes<D>& b) const {
     s.n += b.w;
   }
-  void merge(const Lanes& s) { n += lane_sum(s.n); }
+  void merge(const Lanes& s) {
+    n += lane_sum(s.n);
+  }
 #endif
 };
 

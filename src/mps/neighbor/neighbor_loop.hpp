@@ -67,7 +67,10 @@ using kernels::kPairBlock;
 /// in tests/unit/test_kernels.cpp). A minimum is the same in any order.
 /// Each functor keeps its per-pair operator() as well, for the device.
 template <class F>
-concept SumsInLanes = requires { typename F::Lanes; } && !std::is_void_v<typename F::Lanes>;
+concept SumsInLanes = requires {
+  typename F::Lanes;
+}
+&&!std::is_void_v<typename F::Lanes>;
 
 /// Calls f(j, r_ij, r2) (or f(j, r_ij, r2, w), see WeighsPairs) for each
 /// neighbour j of i that passes keep(p, j) and lies within 0 < r2 < radius2
@@ -104,8 +107,8 @@ MPS_HD inline void for_each_neighbor(const ParticleView<D>& p, const NeighborLis
       for (int t = 0; t < B; ++t) b.j[t] = nl.index[t < m ? k0 + t : k0];
       // Lanes past the end repeat the block's first entry: a defined
       // position, never visited.
-      const LaneMask kept = kernels::make_lanes<LaneMask>(
-          [&](int t) { return t < m && keep(p, b.j[t]) ? -1 : 0; });
+      const LaneMask kept =
+          kernels::make_lanes<LaneMask>([&](int t) { return t < m && keep(p, b.j[t]) ? -1 : 0; });
       // The operations of p.pos[j] - xi and norm2, lane by lane.
       RealLanes r2 = RealLanes{} + Real(0);
       for (int d = 0; d < D; ++d) {
