@@ -31,7 +31,7 @@ struct MinimumPressure {
     RealLanes min;
   };
   void start_lanes(Lanes& s) const {
-    s.min = RealLanes{} + min;
+    s.min = lanes_of(min);
   }
   template <int D>
   void add_block(Lanes& s, const PairLanes<D>& b) const {
@@ -136,8 +136,8 @@ struct KhayyerGotohPairSum {
     RealLanes sum[D];
   };
   void add_block(Lanes& s, const PairLanes<D>& b) const {
-    const RealLanes dp = khayyer_gotoh_pair_difference(RealLanes{} + p_i, b.gather(pressure),
-                                                       RealLanes{} + p_hat_i, b.gather(p_hat));
+    const RealLanes dp = khayyer_gotoh_pair_difference(lanes_of(p_i), b.gather(pressure),
+                                                       lanes_of(p_hat_i), b.gather(p_hat));
     const RealLanes term = gradient_pair_scale(b.r2, b.w, dp);
     for (int d = 0; d < D; ++d) s.sum[d] += b.d[d] * term;
   }

@@ -27,6 +27,13 @@ using RealLanes = LaneVector<Real>::type;
 /// The result of comparing RealLanes: all bits set in a lane where true.
 using LaneMask = decltype(RealLanes{} < RealLanes{});
 
+/// x in every lane. nvcc's front end takes a scalar operand in vector
+/// arithmetic but not in a comparison or a lane select (m ? a : b), so
+/// those get both operands as vectors.
+inline RealLanes lanes_of(Real x) {
+  return RealLanes{} + x;
+}
+
 /// RealLanes{g(0), ..., g(7)}. Built in one expression, a vector stays in
 /// registers; written lane by lane (v[t] = ...), g++ stores the lanes and
 /// reloads them as a vector, and the reload waits for the stores (about

@@ -110,18 +110,19 @@ MPS_HD inline void for_each_neighbor(const ParticleView<D>& p, const NeighborLis
       const LaneMask kept =
           kernels::make_lanes<LaneMask>([&](int t) { return t < m && keep(p, b.j[t]) ? -1 : 0; });
       // The operations of p.pos[j] - xi and norm2, lane by lane.
-      RealLanes r2 = RealLanes{} + Real(0);
+      RealLanes r2 = kernels::lanes_of(0);
       for (int d = 0; d < D; ++d) {
         b.d[d] = b.gather(p.pos, d) - xi[d];
         r2 += b.d[d] * b.d[d];
       }
-      b.visit = kept & (r2 > Real(0)) & (r2 < radius2);
-      b.r2 = b.visit ? r2 : Real(1);
+      b.visit = kept & (r2 > kernels::lanes_of(0)) & (r2 < kernels::lanes_of(radius2));
+      b.r2 = b.visit ? r2 : kernels::lanes_of(1);
       if constexpr (WeighsPairs<F>) {
         const RealLanes root = kernels::make_lanes([&](int t) { return std::sqrt(b.r2[t]); });
-        b.w = b.visit ? kernels::weight_inside(root, RealLanes{} + f.weight_radius()) : Real(0);
+        b.w = b.visit ? kernels::weight_inside(root, kernels::lanes_of(f.weight_radius()))
+                      : kernels::lanes_of(0);
       } else {
-        b.w = RealLanes{} + Real(0);
+        b.w = kernels::lanes_of(0);
       }
       f.add_block(lanes, b);
     }
