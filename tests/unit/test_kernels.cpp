@@ -864,9 +864,7 @@ TEST_P(KernelsOnBackend, ForEachNeighborVisitsThePairsInsideRadiusAndFilter) {
 // the diagonal: one rounding more per term, 2 eps sum|term| more. The bound
 // used, (2 N + 4) eps sum|term|, covers both; a lane that added a pair
 // twice, dropped one or weighed it wrongly misses it by orders of
-// magnitude. The minimum pressure is exact in any order. The functors: the
-// PND, the PND with the offset sum, the minimum pressure, the corrected
-// gradient's sums, the viscous sum, the collision. A jittered
+// magnitude. The minimum pressure is exact in any order. A jittered
 // lattice, every third particle a dummy, the list built for 3.1 l0 and
 // summed on 2.1 l0, so that the radius and the kind filter both drop pairs
 // inside blocks; list lengths are not multiples of 8.
@@ -902,9 +900,7 @@ void expect_lane_loop_matches_per_pair_loop() {
   nb.update(p, Real(3.1) * l0, true);
   const ParticleView<D> v = p.view();
   const NeighborList nl = nb.list();
-  // The collision distance inside the jitter, so that some pairs collide.
-  const Real collision2 = (Real(0.9) * l0) * (Real(0.9) * l0);
-  int visited = 0, collisions = 0;
+  int visited = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     kernels::PndSum pnd{re};
     for_each_neighbor(v, nl, i, re2, AnyNeighbor{}, pnd);
@@ -917,10 +913,8 @@ void expect_lane_loop_matches_per_pair_loop() {
     kernels::ExplicitPairForces<D, false> visc{};
     visc.viscous = {kernels::LaplacianPair{re}, v.vel, v.vel[i], Vec<D>::zero()};
     for_each_neighbor(v, nl, i, re2, AnyNeighbor{}, visc);
-    kernels::CollisionSum<D> collision{v.vel, v.vel[i], Real(0.2)};
-    for_each_neighbor(v, nl, i, collision2, AnyNeighbor{}, collision);
 
-    RoundOffSum n, offsets[D], sum[D], moment[D][D], viscous[D], change[D];
+    RoundOffSum n, offsets[D], sum[D], moment[D][D], viscous[D];
     Real p_hat = v.pressure[i];
     for (Offset k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
       const std::size_t j = static_cast<std::size_t>(nl.index[static_cast<std::size_t>(k)]);
@@ -931,12 +925,6 @@ void expect_lane_loop_matches_per_pair_loop() {
       const std::size_t j = static_cast<std::size_t>(nl.index[static_cast<std::size_t>(k)]);
       const Vec<D> rij = v.pos[j] - v.pos[i];
       const Real r2 = norm2(rij);
-      if (kernels::within(r2, collision2)) {
-        const Vec<D> du =
-            kernels::collision_velocity_change(rij, r2, v.vel[i], v.vel[j], Real(0.2));
-        for (int d = 0; d < D; ++d) change[d].add(du[d]);
-        collisions += norm2(du) > 0 ? 1 : 0;
-      }
       if (!kernels::within(r2, re2)) continue;
       const Real w = kernels::weight_inside(std::sqrt(r2), re);
       n.add(w);
@@ -961,13 +949,11 @@ void expect_lane_loop_matches_per_pair_loop() {
       EXPECT_WITHIN_ROUND_OFF(both.offsets[d], offsets[d], "offset sum", i);
       EXPECT_WITHIN_ROUND_OFF(grad.sum[d], sum[d], "gradient sum", i);
       EXPECT_WITHIN_ROUND_OFF(visc.viscous.sum[d], viscous[d], "viscous sum", i);
-      EXPECT_WITHIN_ROUND_OFF(collision.change[d], change[d], "collision", i);
       for (int c = 0; c < D; ++c)
         EXPECT_WITHIN_ROUND_OFF(grad.moment.a[d][c], moment[d][c], "moment", i);
     }
   }
   EXPECT_GT(visited, static_cast<int>(8 * p.size()));
-  EXPECT_GT(collisions, 10);
 }
 
 TEST(NeighborLoop, LaneLoopMatchesPerPairLoopToRoundOff) {

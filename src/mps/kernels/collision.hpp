@@ -5,7 +5,6 @@
 // equal masses (a wall partner is treated like a fluid one, as in the book code).
 #include "mps/core/vec.hpp"
 #include "mps/exec/buffer.hpp"
-#include "mps/kernels/pair_lanes.hpp"
 
 namespace mps::kernels {
 
@@ -30,26 +29,6 @@ struct CollisionSum {
   MPS_HD void operator()(Index j, const Vec<D>& rij, Real r2) {
     change += collision_velocity_change(rij, r2, ui, vel[static_cast<std::size_t>(j)], restitution);
   }
-
-#if !defined(__CUDA_ARCH__)
-  /// In lanes on the host (neighbor_loop.hpp, SumsInLanes): the operations
-  /// of collision_velocity_change lane by lane, zero where the pair is not
-  /// visited or not approaching.
-  struct Lanes {
-    RealLanes change[D];
-  };
-  void add_block(Lanes& s, const PairLanes<D>& b) const {
-    RealLanes approach = lanes_of(0);
-    for (int d = 0; d < D; ++d) approach += (ui[d] - b.gather(vel, d)) * b.d[d];
-    const LaneMask hit = b.visit & (approach > lanes_of(0));
-    const RealLanes scale = -(Real(1) + restitution) * Real(0.5) * approach / b.r2;
-    const RealLanes factor = hit ? scale : lanes_of(0);
-    for (int d = 0; d < D; ++d) s.change[d] += b.d[d] * factor;
-  }
-  void merge(const Lanes& s) {
-    for (int d = 0; d < D; ++d) change[d] += lane_sum(s.change[d]);
-  }
-#endif
 };
 
 }  // namespace mps::kernels
