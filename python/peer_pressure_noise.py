@@ -20,7 +20,6 @@ the box's corner at the first particle, as a box from x = 0 does).
 """
 import argparse
 import glob
-import json
 import math
 import os
 import sys
@@ -81,11 +80,7 @@ def main():
                                (a.width / 2, a.width / 2))
     dts = np.diff([t for t, _ in frames])
     r["mean_frame_interval"] = float(dts.mean())
-    for k, v in r.items():
-        print(f"{k:20s} {v}")
-    if a.json:
-        with open(a.json, "w") as f:
-            json.dump(r, f, indent=1)
+    pressure_noise.report(r, a.json)
 
 
 if __name__ == "__main__":

@@ -98,6 +98,15 @@ def from_stats(directory, t0, t1):
     }
 
 
+def report(r, json_path=None):
+    """Prints the figures one a line and, with json_path, writes them there."""
+    for k, v in r.items():
+        print(f"{k:20s} {v}")
+    if json_path:
+        with open(json_path, "w") as f:
+            json.dump(r, f, indent=1)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("directory")
@@ -118,11 +127,7 @@ def main():
     if not r:
         sys.exit(f"pressure_noise.py: {a.directory}: no clamped_share in stats.csv and fewer "
                  f"than 3 frames in [{a.t0}, {a.t1}]")
-    for k, v in r.items():
-        print(f"{k:18s} {v}")
-    if a.json:
-        with open(a.json, "w") as f:
-            json.dump(r, f, indent=1)
+    report(r, a.json)
 
 
 if __name__ == "__main__":
