@@ -71,10 +71,14 @@ find_package(nlohmann_json REQUIRED)
 # No include directory here: each module target exposes its own headers
 # (mps_module_headers below).
 add_library(mps_options INTERFACE)
+# -Wno-psabi: the pair loops' lane vectors (src/mps/kernels/pair_lanes.hpp)
+# are wider than the default target's registers, and g++ notes that their
+# calling convention differs between targets; they never cross a function
+# that another translation unit calls.
 target_compile_options(mps_options INTERFACE
-  $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic>
+  $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wno-psabi>
   $<$<COMPILE_LANGUAGE:CUDA>:--extended-lambda --expt-relaxed-constexpr
-    -Xcompiler=-Wall>)
+    -Xcompiler=-Wall,-Wno-psabi>)
 # The host instruction set. With "native" g++ may use the build machine's
 # SIMD width (AVX-512 on the development VM) in the pair loops and the
 # neighbour search (docs/performance.md). -ffp-contract=off keeps g++ from
