@@ -28,7 +28,11 @@ Definitions (y vertical; docs/milk_crown.md "Crown measurements" has the same li
   [2 l0, 4 l0] (just above the base band) and r within 6 l0 inside the sector's r_b;
   w = (max r - min r) / l0 + 1 of those; the median over sectors;
 - fluid particles: the count of kind 0 in the frame (with the constant particle volume l0^D
-  this is the fluid volume in units of l0^D).
+  this is the fluid volume in units of l0^D);
+- droplets: the fluid clusters other than the largest one (the pool with its crown), two
+  fluid particles being in one cluster when a chain of particles closer than 1.5 l0 joins
+  them (python/fluid_clusters.py); before impact the drop itself is one; droplet particles:
+  the fluid particles in them. In a symmetry-plane run these count the computed part only.
 Writes RUN_DIR/crown.csv. With --fit TMIN TMAX, over TMIN <= t* = (t - t_i) V / D <= TMAX:
 r_b/D = C sqrt(t*) (one parameter, least squares), and r_b/D = C (t* - t0*)^n (three
 parameters, scipy curve_fit). --lab-plot draws r_b/D against t* with the Yarin & Weiss (1995)
@@ -42,16 +46,19 @@ import tomllib
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import fluid_clusters  # noqa: E402
 import mps_post  # noqa: E402
 
 COLUMNS = ("time", "time_after_impact", "rim_radius", "base_radius", "crown_height",
-           "wall_thickness", "crown_particles", "sectors", "fluid_particles")
+           "wall_thickness", "crown_particles", "sectors", "fluid_particles", "droplets",
+           "droplet_particles")
+DROPLET_LINK = 1.5   # l0: links lattice neighbours (1, sqrt(2) l0), not across an empty site
 
 
 def measure_frame(points, kind, axis, surface, l0, R, sectors=36):
     """The crown measures of one frame (module docstring): dict of crown_height, rim_radius,
     base_radius, wall_thickness (particles), crown_particles, sectors (with a rim),
-    fluid_particles. Radii are NaN where no sector qualifies."""
+    fluid_particles, droplets, droplet_particles. Radii are NaN where no sector qualifies."""
     p = np.asarray(points)[np.asarray(kind) == mps_post.FLUID]
     x, y, z = p[:, 0] - axis[0], p[:, 1] - surface, p[:, 2] - axis[1]
     r = np.hypot(x, z)
@@ -73,9 +80,11 @@ def measure_frame(points, kind, axis, surface, l0, R, sectors=36):
         if w.any():
             wall.append((r[w].max() - r[w].min()) / l0 + 1)
     med = lambda v: float(np.median(v)) if v else float("nan")  # noqa: E731
+    drops = fluid_clusters.detached(p, DROPLET_LINK * l0)
     return dict(crown_height=h, rim_radius=med(rim), base_radius=med(base),
                 wall_thickness=med(wall), crown_particles=int(crown.sum()), sectors=len(rim),
-                fluid_particles=int(len(p)))
+                fluid_particles=int(len(p)), droplets=len(drops),
+                droplet_particles=int(drops.sum()))
 
 
 def case_of(run):
@@ -243,7 +252,8 @@ def main():
             if r[1] >= -1e-9:
                 print(f"  t - t_i = {r[1]:9.5g} s (t* = {r[1] * info['V'] / info['D']:6.3f}): "
                       f"rim r = {r[2]:.4g}, base r = {r[3]:.4g}, height = {r[4]:.4g} m, "
-                      f"wall = {r[5]:.3g} particles ({int(r[6])} crown, {int(r[8])} fluid)")
+                      f"wall = {r[5]:.3g} particles ({int(r[6])} crown, {int(r[8])} fluid), "
+                      f"{int(r[9])} droplets of {int(r[10])} particles")
         if a.fit:
             fr = fit(rows, info, *a.fit)
             if fr:

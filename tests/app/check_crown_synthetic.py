@@ -13,6 +13,12 @@ sqrt(2)/2 l0 (half a cell's diagonal in x-z) inside R_out once the sector is wid
 cell, so |r_b - R_out| <= l0; the top layer lies within l0 below y_s + H_c, so
 0 <= H_c - h_c <= l0; the wall's lattice points span (R_out - R_in) less at most
 2 * sqrt(2)/2 l0, so w is within [(R_out - R_in)/l0 + 1 - 1.5, (R_out - R_in)/l0 + 1].
+
+Droplets (python/fluid_clusters.py, link 1.5 l0), placed 10 l0 above the pool outside the
+wall where no other measure looks: a ball of lattice points, a single particle, a pair 1.2 l0
+apart (one droplet), a pair 1.6 l0 apart (two), and a particle 1.4 l0 off the wall's outer
+face (joined to the crown: not a droplet). Counts are exact: no distance is within 0.1 l0
+of the link.
 """
 import os
 import shutil
@@ -40,6 +46,17 @@ def lattice(lo, hi):
     return np.stack([c.ravel() for c in g], axis=1)
 
 
+def droplets():
+    """The droplet particles and the number of droplets they make (module docstring)."""
+    up = YS + 10 * L0
+    ball = lattice((1.7, up, -0.2), (1.9, up + 0.2, 0.0))
+    ball = ball[np.linalg.norm(ball - ball.mean(axis=0), axis=1) <= 0.1]
+    single = np.array([[-1.8, up, 0.0]])
+    near_pair = np.array([[0.0, up, 1.8], [0.0, up + 1.2 * L0, 1.8]])
+    far_pair = np.array([[0.0, up, -1.8], [0.0, up + 1.6 * L0, -1.8]])
+    return np.vstack([ball, single, near_pair, far_pair]), 5
+
+
 def synthetic():
     pts = lattice((-2.0, YS - 0.2, -2.0), (2.0, YS + H_C, 2.0))
     r = np.hypot(pts[:, 0] - AXIS[0], pts[:, 2] - AXIS[1])
@@ -47,6 +64,11 @@ def synthetic():
     column = (r < R) & (pts[:, 1] < YS + 2 * R)
     wall = (r >= R_IN) & (r <= R_OUT)
     fluid = pts[pool | column | wall]
+    # A particle 1.4 l0 outside the outermost wall point on the +x side: part of the crown.
+    face = fluid[(np.abs(fluid[:, 2] - 0.025) < 1e-9) & (np.abs(fluid[:, 1] - (YS + 10.5 * L0))
+                                                          < 1e-9)]
+    joined = face[np.argmax(face[:, 0])] + np.array([1.4 * L0, 0.0, 0.0])
+    fluid = np.vstack([fluid, joined, droplets()[0]])
     walls = lattice((-2.2, YS - 0.3, -2.2), (2.2, YS - 0.2, 2.2))   # a wall layer below
     points = np.vstack([fluid, walls])
     kind = np.concatenate([np.zeros(len(fluid), np.int32), np.ones(len(walls), np.int32)])
@@ -106,6 +128,11 @@ def main():
     check("full (crown.py)", m, failures)
     if int(m["fluid_particles"]) != int((kind == 0).sum()):
         failures.append("fluid count")
+    drop_points, drop_count = droplets()
+    print(f"droplets = {int(m['droplets'])} of {int(m['droplet_particles'])} particles "
+          f"(expected {drop_count} of {len(drop_points)})")
+    if (int(m["droplets"]), int(m["droplet_particles"])) != (drop_count, len(drop_points)):
+        failures.append("droplets")
 
     # A quarter of the same crown (x >= x_c, z >= z_c): the same measures from its sectors.
     q = (points[:, 0] >= AXIS[0]) & (points[:, 2] >= AXIS[1])
