@@ -150,6 +150,8 @@ TEST(CaseReader, OutOfRangeNamesFileKeyAndValue) {
               HasSubstr("scheme.surface_threshold = 1.0: must be > 0 and < 1"));
   EXPECT_THAT(f.error(std::string(kMinimal2d) + "[scheme]\nre_pnd = 1\n"),
               HasSubstr("scheme.re_pnd = 1: must be > 1"));
+  EXPECT_THAT(f.error(std::string(kMinimal2d) + "[scheme]\nre_surface_test = 0.5\n"),
+              HasSubstr("scheme.re_surface_test = 0.5: must be 0 (re_pnd) or > 1"));
   EXPECT_THAT(f.error(std::string(kMinimal2d) + "[scheme]\ncontact_angle = 190\n"),
               HasSubstr("scheme.contact_angle = 190: must be >= 0 and <= 180"));
   EXPECT_THAT(f.error(std::string(kMinimal2d) + "[ppe]\nmax_iterations = 0\n"),

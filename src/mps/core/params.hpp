@@ -100,6 +100,8 @@ struct SolverParams {
                : Real(0);
   }
   Real re_pnd = 2.1;  ///< radii as multiples of l0
+  /// Radius of the PND that the free-surface test reads; 0: re_pnd (one PND).
+  Real re_surface_test = 0;
   Real re_gradient = 2.1;
   Real re_laplacian = 3.1;
   Real re_surface_tension = 3.2;
@@ -137,9 +139,13 @@ struct SolverParams {
   std::array<Real, 3> domain_max{1e30, 1e30, 1e30};
   OutOfDomain out_of_domain = OutOfDomain::remove;
 
+  /// The free-surface test's PND radius, as a multiple of l0.
+  Real surface_test_radius() const { return re_surface_test > 0 ? re_surface_test : re_pnd; }
+
   /// Largest interaction radius in use, as a multiple of l0.
   Real max_radius() const {
     Real r = re_pnd > re_gradient ? re_pnd : re_gradient;
+    r = r > surface_test_radius() ? r : surface_test_radius();
     r = r > re_laplacian ? r : re_laplacian;
     if (surface_tension_model != SurfaceTensionModel::none)
       r = r > re_surface_tension ? r : re_surface_tension;

@@ -170,6 +170,11 @@ std::vector<P> scheme_params() {
       real<Case>("scheme.re_pnd", MPS_FIELD(solver.re_pnd), "l0",
                  "radius of the particle number density")
           .gt(1),
+      real<Case>("scheme.re_surface_test", MPS_FIELD(solver.re_surface_test), "l0",
+                 "radius of the PND that the free-surface test compares with surface_threshold "
+                 "n0 (and of the neighbour-distribution sum); 0: re_pnd, one PND for the test "
+                 "and the source term")
+          .ge(0),
       real<Case>("scheme.re_gradient", MPS_FIELD(solver.re_gradient), "l0",
                  "radius of the pressure gradient")
           .gt(1),
@@ -402,6 +407,11 @@ std::vector<Check<Case>> case_checks() {
                          fmt::format("names the axis \"{}\" twice", pl[k])};
         }
         return std::nullopt;
+      },
+      [](const Case& c, int) -> std::optional<Issue> {
+        const Real r = c.solver.re_surface_test;
+        if (r == 0 || r > 1) return std::nullopt;
+        return Issue{"scheme.re_surface_test", "must be 0 (re_pnd) or > 1"};
       },
       [](const Case& c, int dim) {
         return check_min_max(c.solver.domain_min, c.solver.domain_max, dim, "simulation.domain_min",

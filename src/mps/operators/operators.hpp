@@ -40,7 +40,8 @@ template <int D>
 std::size_t collide(exec::Backend b, ParticleView<D> p, NeighborList nl, const SolverParams& s,
                     const SchemeConstants& c, Real dt, exec::View<Vec<D>> scratch);
 
-/// Sets p.surface from p.pnd (n*); returns the number of surface particles.
+/// Sets p.surface from p.pnd (n*), or from the PND on scheme.re_surface_test
+/// where that radius is not re_pnd's; returns the number of surface particles.
 template <int D>
 std::size_t detect_free_surface(exec::Backend b, ParticleView<D> p, NeighborList nl,
                                 const SolverParams& s, const SchemeConstants& c);
@@ -48,7 +49,8 @@ std::size_t detect_free_surface(exec::Backend b, ParticleView<D> p, NeighborList
 /// compute_pnd into p.pnd and detect_free_surface in one visit of each
 /// particle's neighbours: the surface test of i reads only n*_i and, with
 /// pnd_distribution, sum_j w r_ij, both sums of the same pairs. Returns the
-/// number of surface particles; the same bits as the two in turn.
+/// number of surface particles; the same bits as the two in turn. With
+/// scheme.re_surface_test on another radius: compute_pnd, then that test.
 template <int D>
 std::size_t pnd_and_free_surface(exec::Backend b, ParticleView<D> p, NeighborList nl,
                                  const SolverParams& s, const SchemeConstants& c);

@@ -20,6 +20,9 @@ SchemeConstants make_scheme_constants(const SolverParams& p) {
   c.re_max = p.max_radius() * c.l0;
   c.n0_pnd = static_cast<Real>(kernels::lattice_constants(c.dim, p.re_pnd).n0);
   c.n0_gradient = static_cast<Real>(kernels::lattice_constants(c.dim, p.re_gradient).n0);
+  c.re_surface_test = p.surface_test_radius() * c.l0;
+  c.n0_surface_test =
+      static_cast<Real>(kernels::lattice_constants(c.dim, p.surface_test_radius()).n0);
   const auto lap = kernels::lattice_constants(c.dim, p.re_laplacian);
   c.n0_laplacian = static_cast<Real>(lap.n0);
   c.lambda_laplacian = static_cast<Real>(lap.lambda) * c.l0 * c.l0;

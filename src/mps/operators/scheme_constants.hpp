@@ -11,6 +11,9 @@ struct SchemeConstants {
   Real l0 = 0;
   Real re_pnd = 0, re_gradient = 0, re_laplacian = 0, re_surface_tension = 0, re_max = 0;
   Real n0_pnd = 0, n0_gradient = 0, n0_laplacian = 0;
+  /// The free-surface test's PND radius and lattice n0 (re_pnd and n0_pnd unless
+  /// scheme.re_surface_test sets its own).
+  Real re_surface_test = 0, n0_surface_test = 0;
   Real lambda_laplacian = 0;       ///< m^2
   Real laplacian_coefficient = 0;  ///< 2d / (lambda n0) at re_laplacian
   Real particle_mass = 0;          ///< rho l0^d (per unit depth in 2D)
