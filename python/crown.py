@@ -3,7 +3,7 @@ wall thickness against time after impact, as CSV, a printed table, fits and a pl
 
 usage: /usr/bin/python3 python/crown.py RUN_DIR [RUN_DIR ...] [--labels A B ...]
            [--t-impact T] [--surface Y] [--axis X Z] [--radius R] [--sectors N]
-           [--plot OUT.png] [--fit TMIN TMAX] [--lab-plot OUT.png]
+           [--plot OUT.png] [--fit TMIN TMAX] [--lab-plot OUT.png] [--droplet-plot OUT.png]
 
 RUN_DIR is any output directory of `mps run` (particles.pvd, the VTU frames with the `kind`
 field, case_resolved.toml). Every quantity the case does not give can be passed instead.
@@ -32,11 +32,15 @@ Definitions (y vertical; docs/milk_crown.md "Crown measurements" has the same li
 - droplets: the fluid clusters other than the largest one (the pool with its crown), two
   fluid particles being in one cluster when a chain of particles closer than 1.5 l0 joins
   them (python/fluid_clusters.py); before impact the drop itself is one; droplet particles:
-  the fluid particles in them. In a symmetry-plane run these count the computed part only.
+  the fluid particles in them; resolved droplets: those of at least 2^d particles (d the
+  dimension: a droplet two particles across; a smaller one is spray of single particles,
+  below what the method resolves as a body of liquid). In a symmetry-plane run these count
+  the computed part only.
 Writes RUN_DIR/crown.csv. With --fit TMIN TMAX, over TMIN <= t* = (t - t_i) V / D <= TMAX:
 r_b/D = C sqrt(t*) (one parameter, least squares), and r_b/D = C (t* - t0*)^n (three
 parameters, scipy curve_fit). --lab-plot draws r_b/D against t* with the Yarin & Weiss (1995)
 law (2 / (3 H))^(1/4) sqrt(t*) (H = film depth / D) and the measured band 1.0 <= C <= 1.3.
+--droplet-plot draws the droplets and their particles against t* (splash or not).
 """
 import argparse
 import os
@@ -51,14 +55,15 @@ import mps_post  # noqa: E402
 
 COLUMNS = ("time", "time_after_impact", "rim_radius", "base_radius", "crown_height",
            "wall_thickness", "crown_particles", "sectors", "fluid_particles", "droplets",
-           "droplet_particles")
+           "droplet_particles", "resolved_droplets")
 DROPLET_LINK = 1.5   # l0: links lattice neighbours (1, sqrt(2) l0), not across an empty site
 
 
-def measure_frame(points, kind, axis, surface, l0, R, sectors=36):
+def measure_frame(points, kind, axis, surface, l0, R, sectors=36, min_droplet=8):
     """The crown measures of one frame (module docstring): dict of crown_height, rim_radius,
     base_radius, wall_thickness (particles), crown_particles, sectors (with a rim),
-    fluid_particles, droplets, droplet_particles. Radii are NaN where no sector qualifies."""
+    fluid_particles, droplets, droplet_particles, resolved_droplets (of >= min_droplet
+    particles). Radii are NaN where no sector qualifies."""
     p = np.asarray(points)[np.asarray(kind) == mps_post.FLUID]
     x, y, z = p[:, 0] - axis[0], p[:, 1] - surface, p[:, 2] - axis[1]
     r = np.hypot(x, z)
@@ -84,7 +89,8 @@ def measure_frame(points, kind, axis, surface, l0, R, sectors=36):
     return dict(crown_height=h, rim_radius=med(rim), base_radius=med(base),
                 wall_thickness=med(wall), crown_particles=int(crown.sum()), sectors=len(rim),
                 fluid_particles=int(len(p)), droplets=len(drops),
-                droplet_particles=int(drops.sum()))
+                droplet_particles=int(drops.sum()),
+                resolved_droplets=int((drops >= min_droplet).sum()))
 
 
 def case_of(run):
@@ -119,6 +125,7 @@ def geometry(run, surface=None, axis=None, radius=None):
         sys.exit(f"{run}: no simulation.particle_spacing in case_resolved.toml")
     depth = max(b["max"][1] - b["min"][1] for b in boxes) if boxes else float("nan")
     return dict(surface=surface, axis=axis, R=radius, l0=sim["particle_spacing"],
+                dim=sim.get("dimension", 3),
                 g=-case.get("physics", {}).get("gravity", [0, -9.81, 0])[1],
                 v0=-sphere.get("velocity", [0, 0, 0])[1], start=sim.get("start_time", 0.0),
                 depth=depth)
@@ -144,7 +151,7 @@ def measure(run, t_impact=None, surface=None, sectors=36, axis=None, radius=None
     for t, path in frames:
         f = mps_post.read_frame(path)
         m = measure_frame(f["points"], f["kind"], geo["axis"], geo["surface"], geo["l0"],
-                          geo["R"], sectors)
+                          geo["R"], sectors, min_droplet=2 ** geo["dim"])
         rows.append([t, t - t_impact] + [m[c] for c in COLUMNS[2:]])
     rows = np.array(rows, dtype=float)
     np.savetxt(os.path.join(run, "crown.csv"), rows, delimiter=",", header=",".join(COLUMNS),
@@ -205,6 +212,29 @@ def lab_plot(results, out):
     print(f"plot: {out}")
 
 
+def droplet_plot(results, out):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
+    for label, rows, info in results:
+        ts = rows[:, 1] * info["V"] / info["D"]
+        m = ts >= 0
+        l, = ax[0].plot(ts[m], rows[m, 9], "o-", ms=3, label=f"{label}: all")
+        ax[0].plot(ts[m], rows[m, 11], "s--", ms=3, color=l.get_color(),
+                   label=f"{label}: resolved (>= 2^d particles)")
+        ax[1].plot(ts[m], rows[m, 10], "o-", ms=3, label=label)
+    ax[0].set_ylabel("detached droplets (fluid clusters)")
+    ax[1].set_ylabel("fluid particles in detached droplets")
+    for x in ax:
+        x.set_xlabel("t* = (t - t_impact) V / D")
+        x.grid(alpha=0.3)
+        x.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    print(f"plot: {out}")
+
+
 def time_plot(results, out):
     import matplotlib
     matplotlib.use("Agg")
@@ -239,6 +269,7 @@ def main():
     ap.add_argument("--sectors", type=int, default=36)
     ap.add_argument("--plot")
     ap.add_argument("--lab-plot")
+    ap.add_argument("--droplet-plot")
     ap.add_argument("--fit", nargs=2, type=float, metavar=("TMIN", "TMAX"))
     a = ap.parse_args()
     labels = a.labels or [os.path.basename(os.path.normpath(r)) for r in a.runs]
@@ -253,7 +284,8 @@ def main():
                 print(f"  t - t_i = {r[1]:9.5g} s (t* = {r[1] * info['V'] / info['D']:6.3f}): "
                       f"rim r = {r[2]:.4g}, base r = {r[3]:.4g}, height = {r[4]:.4g} m, "
                       f"wall = {r[5]:.3g} particles ({int(r[6])} crown, {int(r[8])} fluid), "
-                      f"{int(r[9])} droplets of {int(r[10])} particles")
+                      f"{int(r[9])} droplets of {int(r[10])} particles, "
+                      f"{int(r[11])} resolved")
         if a.fit:
             fr = fit(rows, info, *a.fit)
             if fr:
@@ -269,6 +301,8 @@ def main():
         time_plot(results, a.plot)
     if a.lab_plot:
         lab_plot(results, a.lab_plot)
+    if a.droplet_plot:
+        droplet_plot(results, a.droplet_plot)
 
 
 if __name__ == "__main__":

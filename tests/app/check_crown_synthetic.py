@@ -18,7 +18,7 @@ Droplets (python/fluid_clusters.py, link 1.5 l0), placed 10 l0 above the pool ou
 wall where no other measure looks: a ball of lattice points, a single particle, a pair 1.2 l0
 apart (one droplet), a pair 1.6 l0 apart (two), and a particle 1.4 l0 off the wall's outer
 face (joined to the crown: not a droplet). Counts are exact: no distance is within 0.1 l0
-of the link.
+of the link. Of the five only the ball has 2^3 particles or more: one resolved droplet.
 """
 import os
 import shutil
@@ -133,6 +133,8 @@ def main():
           f"(expected {drop_count} of {len(drop_points)})")
     if (int(m["droplets"]), int(m["droplet_particles"])) != (drop_count, len(drop_points)):
         failures.append("droplets")
+    if int(m["resolved_droplets"]) != 1:
+        failures.append(f"resolved droplets {int(m['resolved_droplets'])}, expected 1")
 
     # A quarter of the same crown (x >= x_c, z >= z_c): the same measures from its sectors.
     q = (points[:, 0] >= AXIS[0]) & (points[:, 2] >= AXIS[1])
