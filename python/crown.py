@@ -22,10 +22,13 @@ Definitions (y vertical; docs/milk_crown.md "Crown measurements" has the same li
   has the particles that measure needs (so a quarter domain uses its own N/4 sectors);
 - rim radius r_rim: the median over sectors of the mean r of the sector's 3 highest crown
   particles (sectors with >= 3 crown particles);
-- base radius r_b: the median over sectors of the largest r of the sector's crown
-  particles within 3 l0 above y_s (the outer foot of the crown wall);
+- base radius r_b: the median over sectors of the outer foot of the crown wall: of the
+  sector's crown particles within 3 l0 above y_s (the base band), split into radial runs
+  where two successive radii are more than 2 l0 apart, the largest r of the run with the
+  most particles (so that drops fallen back on the film outside the crown, a smaller run
+  further out, are not the base);
 - wall thickness w (in particles): in each sector, the crown particles with y - y_s in
-  [2 l0, 4 l0] (just above the base band) and r within 6 l0 inside the sector's r_b;
+  [2 l0, 4 l0] (just above the base band) and r from 6 l0 inside to 2 l0 outside r_b;
   w = (max r - min r) / l0 + 1 of those; the median over sectors;
 - fluid particles: the count of kind 0 in the frame (with the constant particle volume l0^D
   this is the fluid volume in units of l0^D);
@@ -59,6 +62,18 @@ COLUMNS = ("time", "time_after_impact", "rim_radius", "base_radius", "crown_heig
 DROPLET_LINK = 1.5   # l0: links lattice neighbours (1, sqrt(2) l0), not across an empty site
 
 
+BASE_GAP = 2.0       # l0: a radial gap wider than this separates two runs of the base band
+
+
+def base_foot(radii, gap):
+    """The largest radius of the run with the most members, radii split into runs where two
+    successive sorted radii are more than gap apart (the innermost run on a tie)."""
+    rs = np.sort(radii)
+    cuts = np.flatnonzero(np.diff(rs) > gap) + 1
+    runs = np.split(rs, cuts)
+    return float(max(runs, key=len)[-1])
+
+
 def measure_frame(points, kind, axis, surface, l0, R, sectors=36, min_droplet=8):
     """The crown measures of one frame (module docstring): dict of crown_height, rim_radius,
     base_radius, wall_thickness (particles), crown_particles, sectors (with a rim),
@@ -79,9 +94,9 @@ def measure_frame(points, kind, axis, surface, l0, R, sectors=36, min_droplet=8)
         b = m & (y < 3 * l0)
         if not b.any():
             continue
-        rb = r[b].max()
+        rb = base_foot(r[b], BASE_GAP * l0)
         base.append(rb)
-        w = m & (y >= 2 * l0) & (y <= 4 * l0) & (r > rb - 6 * l0)
+        w = m & (y >= 2 * l0) & (y <= 4 * l0) & (r > rb - 6 * l0) & (r <= rb + 2 * l0)
         if w.any():
             wall.append((r[w].max() - r[w].min()) / l0 + 1)
     med = lambda v: float(np.median(v)) if v else float("nan")  # noqa: E731

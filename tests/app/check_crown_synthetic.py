@@ -14,6 +14,9 @@ cell, so |r_b - R_out| <= l0; the top layer lies within l0 below y_s + H_c, so
 0 <= H_c - h_c <= l0; the wall's lattice points span (R_out - R_in) less at most
 2 * sqrt(2)/2 l0, so w is within [(R_out - R_in)/l0 + 1 - 1.5, (R_out - R_in)/l0 + 1].
 
+A ring of drops fallen back on the film 7 l0 outside the wall, 3 l0 high, is in the base
+band of every sector: the base radius must stay the wall's (the largest radial run).
+
 Droplets (python/fluid_clusters.py, link 1.5 l0), placed 10 l0 above the pool outside the
 wall where no other measure looks: a ball of lattice points, a single particle, a pair 1.2 l0
 apart (one droplet), a pair 1.6 l0 apart (two), and a particle 1.4 l0 off the wall's outer
@@ -63,7 +66,10 @@ def synthetic():
     pool = pts[:, 1] < YS
     column = (r < R) & (pts[:, 1] < YS + 2 * R)
     wall = (r >= R_IN) & (r <= R_OUT)
-    fluid = pts[pool | column | wall]
+    # Drops fallen back on the film outside the crown: a ring 1.72 <= r <= 1.78 (7 l0 out),
+    # 3 l0 high from the film, in every sector; joined to the pool, not droplets.
+    fallen = (r >= 1.72) & (r <= 1.78) & (pts[:, 1] < YS + 3 * L0)
+    fluid = pts[pool | column | wall | fallen]
     # A particle 1.4 l0 outside the outermost wall point on the +x side: part of the crown.
     face = fluid[(np.abs(fluid[:, 2] - 0.025) < 1e-9) & (np.abs(fluid[:, 1] - (YS + 10.5 * L0))
                                                           < 1e-9)]
