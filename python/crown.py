@@ -32,9 +32,11 @@ Definitions (y vertical; docs/milk_crown.md "Crown measurements" has the same li
   w = (max r - min r) / l0 + 1 of those; the median over sectors;
 - fluid particles: the count of kind 0 in the frame (with the constant particle volume l0^D
   this is the fluid volume in units of l0^D);
-- droplets: the fluid clusters other than the largest one (the pool with its crown), two
-  fluid particles being in one cluster when a chain of particles closer than 1.5 l0 joins
-  them (python/fluid_clusters.py); before impact the drop itself is one; droplet particles:
+- droplets: the fluid clusters other than the largest one (the pool with its crown) that
+  touch no wall particle, two fluid particles being in one cluster when a chain of particles
+  closer than 1.5 l0 joins them, a cluster touching a wall when one of its particles is
+  closer than 1.5 l0 to a wall or dummy particle (python/fluid_clusters.py: liquid left on
+  a wall is not a droplet); before impact the drop itself is one; droplet particles:
   the fluid particles in them; resolved droplets: those of at least 2^d particles (d the
   dimension: a droplet two particles across; a smaller one is spray of single particles,
   below what the method resolves as a body of liquid). In a symmetry-plane run these count
@@ -79,7 +81,8 @@ def measure_frame(points, kind, axis, surface, l0, R, sectors=36, min_droplet=8)
     base_radius, wall_thickness (particles), crown_particles, sectors (with a rim),
     fluid_particles, droplets, droplet_particles, resolved_droplets (of >= min_droplet
     particles). Radii are NaN where no sector qualifies."""
-    p = np.asarray(points)[np.asarray(kind) == mps_post.FLUID]
+    points, kind = np.asarray(points), np.asarray(kind)
+    p = points[kind == mps_post.FLUID]
     x, y, z = p[:, 0] - axis[0], p[:, 1] - surface, p[:, 2] - axis[1]
     r = np.hypot(x, z)
     crown = (y > l0) & (r > R)
@@ -100,7 +103,7 @@ def measure_frame(points, kind, axis, surface, l0, R, sectors=36, min_droplet=8)
         if w.any():
             wall.append((r[w].max() - r[w].min()) / l0 + 1)
     med = lambda v: float(np.median(v)) if v else float("nan")  # noqa: E731
-    drops = fluid_clusters.detached(p, DROPLET_LINK * l0)
+    drops = fluid_clusters.detached(p, DROPLET_LINK * l0, walls=points[kind != mps_post.FLUID])
     return dict(crown_height=h, rim_radius=med(rim), base_radius=med(base),
                 wall_thickness=med(wall), crown_particles=int(crown.sum()), sectors=len(rim),
                 fluid_particles=int(len(p)), droplets=len(drops),

@@ -4,7 +4,9 @@ Two fluid particles are linked when they are closer than `link` (default 1.5 l0:
 and the face-diagonal neighbours of a lattice, 1 and sqrt(2) l0, are linked; a particle one
 empty lattice site away, 2 l0, is not). A cluster is a connected component of that graph.
 The largest cluster of a drop-impact frame is the pool with its crown; every other cluster
-is a detached body of liquid (a drop before impact, a splashed droplet after it).
+that no wall particle touches (none closer than `link` to one of its particles) is a detached
+body of liquid in the air: a drop before impact, a splashed droplet after it. A cluster that
+touches a wall is liquid left on the wall (a piece of the film cut off by a dry patch).
 
 numpy only: a uniform grid of cells of size `link` finds the candidate pairs, and a
 pointer-jumping union of the pairs labels the components (Shiloach & Vishkin 1982).
@@ -71,11 +73,27 @@ def clusters(points, link):
     return labels, sizes
 
 
-def detached(points, link):
-    """Sizes (particle counts, largest first) of every cluster but the largest."""
+def touching(points, others, link):
+    """Boolean per point: closer than link to one of others."""
+    n = len(points)
+    if n == 0 or len(others) == 0:
+        return np.zeros(n, bool)
+    i, j = linked_pairs(np.vstack([points, others]), link)
+    hit = np.zeros(n, bool)
+    hit[i[(i < n) & (j >= n)]] = True
+    return hit
+
+
+def detached(points, link, walls=None):
+    """Sizes (particle counts, largest first) of every cluster but the largest that touches
+    none of walls (module docstring)."""
     if len(points) == 0:
         return np.zeros(0, np.int64)
     labels, sizes = clusters(points, link)
     roots = np.unique(labels)
-    s = np.sort(sizes[roots])[::-1]
-    return s[1:]
+    largest = roots[np.argmax(sizes[roots])]
+    keep = roots[roots != largest]
+    if walls is not None and len(walls):
+        wet = np.unique(labels[touching(points, walls, link)])
+        keep = np.setdiff1d(keep, wet)
+    return np.sort(sizes[keep])[::-1]

@@ -20,7 +20,9 @@ band of every sector: the base radius must stay the wall's (the largest radial r
 Droplets (python/fluid_clusters.py, link 1.5 l0), placed 10 l0 above the pool outside the
 wall where no other measure looks: a ball of lattice points, a single particle, a pair 1.2 l0
 apart (one droplet), a pair 1.6 l0 apart (two), and a particle 1.4 l0 off the wall's outer
-face (joined to the crown: not a droplet). Counts are exact: no distance is within 0.1 l0
+face (joined to the crown: not a droplet), and a patch of four fluid particles 1 l0 above
+the wall layer beyond the pool's edge, 2.5 l0 from the pool (liquid on a wall: not a
+droplet). Counts are exact: no distance is within 0.1 l0
 of the link. Of the five only the ball has 2^3 particles or more: one resolved droplet.
 """
 import os
@@ -76,6 +78,8 @@ def synthetic():
     joined = face[np.argmax(face[:, 0])] + np.array([1.4 * L0, 0.0, 0.0])
     fluid = np.vstack([fluid, joined, droplets()[0]])
     walls = lattice((-2.2, YS - 0.3, -2.2), (2.2, YS - 0.2, 2.2))   # a wall layer below
+    on_wall = np.array([[x, YS - 0.225 + L0, z] for x in (2.1, 2.15) for z in (0.0, 0.05)])
+    fluid = np.vstack([fluid, on_wall])
     points = np.vstack([fluid, walls])
     kind = np.concatenate([np.zeros(len(fluid), np.int32), np.ones(len(walls), np.int32)])
     return points, kind
