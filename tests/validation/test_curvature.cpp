@@ -55,5 +55,33 @@ TEST(Curvature, FlatSurfaceIsFlatAndCornersAreBounded) {
   EXPECT_LT(j3.elsewhere_max, 1.5);
 }
 
+// A particle or a few of them on their own (spray) have a flat colour below
+// the half level: they stay surface particles, Dirichlet values of the PPE.
+// Taken for the interior, as a flat colour above it is, they were blocks of
+// unknowns with no boundary value (a singular PPE), and the lab crown with
+// fuerstenau2020 diverged (docs/validation.md).
+template <int D>
+void expect_spray_on_the_surface() {
+  const SolverParams s = curvature_params(D);
+  const double l0 = s.particle_spacing;
+  std::vector<Vec<D>> x;
+  for (int cluster = 0; cluster < 3; ++cluster)  // 1, 2 and 3 particles in a row, 20 l0 apart
+    for (int k = 0; k <= cluster; ++k) {
+      Vec<D> v = Vec<D>::zero();
+      v[0] = static_cast<Real>(20 * cluster * l0);
+      v[1] = static_cast<Real>(k * l0);
+      x.push_back(v);
+    }
+  ParticleSet<D> ps = fluid_particles<D>(x);
+  const std::vector<double> k = surface_kappa(ps, s);
+  EXPECT_EQ(k.size(), x.size()) << D << "D: every spray particle is a surface particle";
+  for (double v : k) EXPECT_TRUE(std::isfinite(v));
+}
+
+TEST(Curvature, SprayStaysOnTheSurface) {
+  expect_spray_on_the_surface<2>();
+  expect_spray_on_the_surface<3>();
+}
+
 }  // namespace
 }  // namespace mps::validation

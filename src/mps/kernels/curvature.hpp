@@ -109,6 +109,13 @@ struct BandNormal {
   Real depth = 0;
 };
 
+/// Whether the colour at the particle, its own kernel included, is above the
+/// surface's half level c0 / 2.
+template <int D>
+MPS_HD inline bool inside_half_level(const ColourSum<D>& s, Real c0) {
+  return s.colour + Real(1) >= Real(0.5) * c0;
+}
+
 template <int D>
 MPS_HD inline BandNormal<D> band_normal(const ColourSum<D>& s, Real c0) {
   BandNormal<D> out;

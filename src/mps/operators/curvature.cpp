@@ -15,17 +15,23 @@ void surface_normals(exec::Backend b, ParticleView<D> p, NeighborList nl, const 
   exec::parallel_for(
       b, "curvature_normal", p.n, MPS_LAMBDA(std::size_t i) {
         kernels::BandNormal<D> band;
+        bool inside = false;
         if (p.is_fluid(i)) {
           kernels::ColourSum<D> sum{h, p.kind, wall};
           for_each_neighbor(p, nl, i, h2, AnyNeighbor{}, sum);
           band = kernels::band_normal(sum, c0);
+          inside = kernels::inside_half_level(sum, c0);
         }
         normal[i] = band.normal;
         depth[i] = band.depth;
         // A particle the PND test put on the surface whose colour is flat
-        // is inside the fluid (a gap in a disordered lattice): an unknown
-        // of the PPE, not a boundary value of 0 in the middle of sigma kappa.
-        if (p.is_fluid(i) && p.surface[i] != 0 && norm2(band.normal) == Real(0)) p.surface[i] = 0;
+        // and above the half level is inside the fluid (a gap in a disordered
+        // lattice): an unknown of the PPE, not a boundary value of 0 in the
+        // middle of sigma kappa. A flat colour below it is a particle or a
+        // few of them on their own (spray): they stay on the surface, or
+        // they would be a block of unknowns with no boundary value.
+        if (p.is_fluid(i) && p.surface[i] != 0 && norm2(band.normal) == Real(0) && inside)
+          p.surface[i] = 0;
       });
 }
 
