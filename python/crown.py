@@ -245,9 +245,10 @@ def droplet_plot(results, out):
     ax[0].set_ylabel("detached droplets (fluid clusters)")
     ax[1].set_ylabel("fluid particles in detached droplets")
     for x in ax:
+        x.set_yscale("symlog", linthresh=1)
         x.set_xlabel("t* = (t - t_impact) V / D")
         x.grid(alpha=0.3)
-        x.legend(fontsize=8)
+        x.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     print(f"plot: {out}")
