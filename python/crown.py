@@ -203,10 +203,21 @@ def fit(rows, info, tmin, tmax):
     return out
 
 
-def lab_plot(results, out):
+def pyplot():
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    return plt
+
+
+def save(fig, out):
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    print(f"plot: {out}")
+
+
+def lab_plot(results, out):
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(6.4, 4.6))
     tmax = 0.0
     for label, rows, info in results:
@@ -225,15 +236,11 @@ def lab_plot(results, out):
     ax.set_ylabel("crown base radius r_b / D")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    print(f"plot: {out}")
+    save(fig, out)
 
 
 def droplet_plot(results, out):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
     for label, rows, info in results:
         ts = rows[:, 1] * info["V"] / info["D"]
@@ -249,15 +256,11 @@ def droplet_plot(results, out):
         x.set_xlabel("t* = (t - t_impact) V / D")
         x.grid(alpha=0.3)
         x.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    print(f"plot: {out}")
+    save(fig, out)
 
 
 def time_plot(results, out):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
     for label, rows, info in results:
         m = rows[:, 1] >= -1e-9
@@ -272,9 +275,7 @@ def time_plot(results, out):
     for x in ax:
         x.grid(alpha=0.3)
         x.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    print(f"plot: {out}")
+    save(fig, out)
 
 
 def main():
