@@ -24,9 +24,9 @@ Definitions (y vertical; docs/milk_crown.md "Crown measurements" has the same li
   particles (sectors with >= 3 crown particles);
 - base radius r_b: the median over sectors of the outer foot of the crown wall: of the
   sector's crown particles within 3 l0 above y_s (the base band), split into radial runs
-  where two successive radii are more than 2 l0 apart, the largest r of the run with the
-  most particles (so that drops fallen back on the film outside the crown, a smaller run
-  further out, are not the base);
+  where two successive radii are more than 2 l0 apart, the largest r of the outermost run
+  with at least half the particles of the largest run (so that drops fallen back on the film
+  outside the crown, a smaller run further out, are not the base);
 - wall thickness w (in particles): in each sector, the crown particles with y - y_s in
   [2 l0, 4 l0] (just above the base band) and r from 6 l0 inside to 2 l0 outside r_b;
   w = (max r - min r) / l0 + 1 of those; the median over sectors;
@@ -68,12 +68,13 @@ BASE_GAP = 2.0       # l0: a radial gap wider than this separates two runs of th
 
 
 def base_foot(radii, gap):
-    """The largest radius of the run with the most members, radii split into runs where two
-    successive sorted radii are more than gap apart (the innermost run on a tie)."""
+    """The largest radius of the outermost run with at least half the members of the largest
+    run, radii split into runs where two successive sorted radii are more than gap apart."""
     rs = np.sort(radii)
     cuts = np.flatnonzero(np.diff(rs) > gap) + 1
     runs = np.split(rs, cuts)
-    return float(max(runs, key=len)[-1])
+    most = max(len(r) for r in runs)
+    return float([r for r in runs if 2 * len(r) >= most][-1][-1])
 
 
 def measure_frame(points, kind, axis, surface, l0, R, sectors=36, min_droplet=8):

@@ -15,7 +15,7 @@ cell, so |r_b - R_out| <= l0; the top layer lies within l0 below y_s + H_c, so
 2 * sqrt(2)/2 l0, so w is within [(R_out - R_in)/l0 + 1 - 1.5, (R_out - R_in)/l0 + 1].
 
 A ring of drops fallen back on the film 7 l0 outside the wall, 3 l0 high, is in the base
-band of every sector: the base radius must stay the wall's (the largest radial run).
+band of every sector: the base radius must stay the wall's (the outermost run with at least half the particles of the largest).
 
 Droplets (python/fluid_clusters.py, link 1.5 l0), placed 10 l0 above the pool outside the
 wall where no other measure looks: a ball of lattice points, a single particle, a pair 1.2 l0
