@@ -5,7 +5,7 @@
 // GCC's vector extensions, not intrinsics: g++ builds them for any target
 // (eight doubles are one AVX-512 register, two AVX2 ones), and a vector built
 // from eight scalar loads measured 3x faster than AVX-512 gathers
-// (docs/performance.md, "Pair loops in lanes"). Host only: the device visits
+// (docs/performance.md, "The pair loops in lanes"). Host only: the device visits
 // each pair alone.
 #include <cstddef>
 #include <utility>
