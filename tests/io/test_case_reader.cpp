@@ -51,6 +51,22 @@ TEST(CaseReader, DimensionDependentDefaults) {
   EXPECT_DOUBLE_EQ(g.solver.re_laplacian, 3.5);
 }
 
+// fuerstenau2020's source term is the velocity divergence unless the case
+// names one (docs/validation.md, "The source term under fuerstenau2020").
+TEST(CaseReader, Fuerstenau2020DefaultsToTheDivergenceSourceTerm) {
+  test::CaseFiles f;
+  const std::string base = "[simulation]\ndimension = 2\nparticle_spacing = 0.01\n[scheme]\n";
+  EXPECT_EQ(f.read(base).solver.source_term, SolverParams{}.source_term);
+  EXPECT_EQ(f.read(base + "surface_tension = \"kondo2007\"\n").solver.source_term,
+            SolverParams{}.source_term);
+  EXPECT_EQ(f.read(base + "surface_tension = \"fuerstenau2020\"\n").solver.source_term,
+            SourceTerm::tanaka_masunaga2010);
+  EXPECT_EQ(f.read(base + "surface_tension = \"fuerstenau2020\"\nsource_term = "
+                          "\"kondo_koshizuka2011\"\n")
+                .solver.source_term,
+            SourceTerm::kondo_koshizuka2011);
+}
+
 TEST(CaseReader, FullCase) {
   test::CaseFiles f;
   const Case c = f.read(R"(

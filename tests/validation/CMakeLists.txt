@@ -149,6 +149,15 @@ mps_add_gtest(NAME mps_known_defects SOURCES test_surface_tension_known_defects.
 # pressure, mode-2 oscillation (minutes; opt-in; docs/validation.md).
 mps_add_gtest(NAME mps_fuerstenau2020_validation SOURCES test_surface_tension_fuerstenau2020.cpp
               LIBS mps_time mps_setup LABELS validation THREADS 2)
+set_tests_properties(mps_fuerstenau2020_validation.t2 PROPERTIES ENVIRONMENT
+  "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=PASSIVE;GTEST_FILTER=Fuerstenau2020.*")
+# Its fast share in the default suite, and its known defect (opt-in).
+add_test(NAME mps_fuerstenau2020_fast COMMAND mps_fuerstenau2020_validation)
+set_tests_properties(mps_fuerstenau2020_fast PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT
+  "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=PASSIVE;GTEST_FILTER=Fuerstenau2020Fast.*")
+add_test(NAME mps_fuerstenau2020_known_defects COMMAND mps_fuerstenau2020_validation)
+set_tests_properties(mps_fuerstenau2020_known_defects PROPERTIES LABELS known_defect TIMEOUT 300
+  ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=PASSIVE;GTEST_FILTER=Fuerstenau2020KnownDefect.*")
 # The curvature of fuerstenau2020 on circles, spheres and flat surfaces: where
 # it meets its gates (fast), and the gates it does not meet yet (opt-in).
 mps_add_gtest(NAME mps_curvature_tests SOURCES test_curvature.cpp LIBS mps_time mps_setup)

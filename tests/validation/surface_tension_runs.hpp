@@ -387,6 +387,93 @@ inline double measured_period(const std::vector<DropSample>& smp, double t_theor
   return 0;
 }
 
+/// The mode-2 signal s(t) = rms(x) - rms(y) fitted by least squares with
+/// a damped cosine c + e^(-gamma t) (a cos(omega t) + b sin(omega t)) over
+/// the whole run. Unlike measured_period, which reads one minimum, the fit
+/// uses every sample, so the lattice's own wobble of the outline (about
+/// l0 / R of rms) averages out, and it gives the decay rate as well.
+struct DampedFit {
+  double period = 0;  ///< 2 pi / omega; 0 when no minimum was found
+  double decay = 0;   ///< gamma, 1/s (amplitude)
+  double amplitude = 0;
+  double rms_residual = 0;  ///< over the amplitude
+};
+
+inline DampedFit fit_damped_mode2(const std::vector<DropSample>& smp, double t_theory) {
+  std::vector<double> t, s;
+  for (const auto& q : smp) {
+    t.push_back(q.t);
+    s.push_back(q.rms[0] - q.rms[1]);
+  }
+  // Linear least squares in (c, a, b) for one (omega, gamma): the normal
+  // equations of three unknowns, solved by Cramer's rule.
+  auto residual = [&](double omega, double gamma, double coef[3]) {
+    double m[3][3] = {}, r[3] = {};
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      const double e = std::exp(-gamma * t[k]);
+      const double f[3] = {1, e * std::cos(omega * t[k]), e * std::sin(omega * t[k])};
+      for (int i = 0; i < 3; ++i) {
+        r[i] += f[i] * s[k];
+        for (int j = 0; j < 3; ++j) m[i][j] += f[i] * f[j];
+      }
+    }
+    auto det3 = [](const double a[3][3]) {
+      return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+             a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+             a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    };
+    const double det = det3(m);
+    for (int c = 0; c < 3; ++c) {
+      double mc[3][3];
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) mc[i][j] = j == c ? r[i] : m[i][j];
+      coef[c] = det != 0 ? det3(mc) / det : 0;
+    }
+    double sum = 0;
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      const double e = std::exp(-gamma * t[k]);
+      const double fit =
+          coef[0] + e * (coef[1] * std::cos(omega * t[k]) + coef[2] * std::sin(omega * t[k]));
+      sum += (s[k] - fit) * (s[k] - fit);
+    }
+    return sum;
+  };
+  // A grid over omega in [0.5, 1.5] of theory and gamma in [0, 2 omega_theory / pi]
+  // (an amplitude decaying by e^-4 per period at most), then a finer grid
+  // around the best point, three times.
+  const double w0 = 2 * M_PI / t_theory;
+  double w_lo = 0.5 * w0, w_hi = 1.5 * w0, g_lo = 0, g_hi = 2 * w0 / M_PI;
+  double best_w = w0, best_g = 0, coef[3] = {0, 0, 0};
+  for (int round = 0; round < 4; ++round) {
+    double best = -1;
+    const int n = 40;
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; j <= n; ++j) {
+        const double w = w_lo + (w_hi - w_lo) * i / n;
+        const double g = g_lo + (g_hi - g_lo) * j / n;
+        double c[3];
+        const double r = residual(w, g, c);
+        if (best < 0 || r < best) {
+          best = r;
+          best_w = w;
+          best_g = g;
+        }
+      }
+    const double dw = 2 * (w_hi - w_lo) / n, dg = 2 * (g_hi - g_lo) / n;
+    w_lo = best_w - dw;
+    w_hi = best_w + dw;
+    g_lo = std::max(0.0, best_g - dg);
+    g_hi = best_g + dg;
+  }
+  DampedFit f;
+  const double r = residual(best_w, best_g, coef);
+  f.period = 2 * M_PI / best_w;
+  f.decay = best_g;
+  f.amplitude = std::hypot(coef[1], coef[2]);
+  f.rms_residual = f.amplitude > 0 ? std::sqrt(r / double(t.size())) / f.amplitude : 0;
+  return f;
+}
+
 /// The drop of d as the mode-2 ellipse (2D) or prolate ellipsoid (3D) of
 /// the volume of a circle/sphere of radius rr: semi-axes rr (1 + eps) and
 /// rr / (1 + eps) (2D) or rr / sqrt(1 + eps) (3D). Returns the Rayleigh-Lamb

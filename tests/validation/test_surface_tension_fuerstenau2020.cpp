@@ -31,6 +31,8 @@ DropSetup fuerstenau_drop(int dim, double r_over_l0) {
   d.radius = static_cast<Real>(r_over_l0 * d.l0);
   d.jitter = 0.05;
   d.verbose = std::getenv("MPS_VERBOSE") != nullptr;  // a step trace every 50 steps
+  // The model's default source term in case files (case_reader.cpp).
+  d.source = SourceTerm::tanaka_masunaga2010;
   return d;
 }
 
@@ -203,6 +205,58 @@ double oscillation_ratio(double r_over_l0, Gradient g = SolverParams{}.gradient)
   return ratio;
 }
 
+struct FittedOscillation {
+  double period_ratio = 0;  ///< fitted period / Rayleigh-Lamb
+  double decay_ratio = 0;   ///< fitted decay rate / Lamb's viscous rate
+  double ke_first = 0;      ///< max kinetic energy over the first period
+  double ke_last = 0;       ///< max kinetic energy over the last period
+};
+
+/// The same ellipse run for three periods, fitted with a damped cosine
+/// (fit_damped_mode2): the period, and the decay rate against Lamb's viscous
+/// rate 2 n (n - 1) nu / R^2 (2D, from the dissipation of the potential flow
+/// r^n cos(n theta)) and (n - 1)(2n + 1) nu / R^2 (3D), n = 2. Energy can
+/// only leave a free drop: the kinetic energy's peak in the last period must
+/// not exceed the first one's.
+template <int D>
+FittedOscillation fitted_oscillation(double r_over_l0,
+                                     SourceTerm source = SourceTerm::tanaka_masunaga2010) {
+  constexpr double kPeriods = 3;
+  constexpr double kNu = 1e-5;
+  DropSetup d = fuerstenau_drop(D, r_over_l0);
+  d.source = source;
+  d.jitter = 0;
+  const double t_theory = set_mode2_ellipse(d, r_over_l0 * d.l0, 0.1);
+  d.nu = static_cast<Real>(kNu);
+  d.end_time = static_cast<Real>(kPeriods * t_theory);
+  d.average_from = d.end_time;
+  const DropResult r = run_drop<D>(d);
+  const DampedFit f = fit_damped_mode2(r.samples, t_theory);
+  const double rr = r_over_l0 * d.l0;
+  const double lamb = (D == 2 ? 4.0 : 5.0) * kNu / (rr * rr);
+  FittedOscillation o;
+  o.period_ratio = f.period / t_theory;
+  o.decay_ratio = f.decay / lamb;
+  for (const DropSample& q : r.samples) {
+    if (q.t <= t_theory) o.ke_first = std::max(o.ke_first, q.kinetic);
+    if (q.t >= d.end_time - t_theory) o.ke_last = std::max(o.ke_last, q.kinetic);
+  }
+  std::printf(
+      "%dD R = %.0f l0 (%zu particles, nu %.0e, %.0f periods): fitted mode-2 period %.4f s, "
+      "Rayleigh-Lamb %.4f s, ratio %.4f; decay rate %.3f 1/s, Lamb %.3f 1/s (x %.2f); "
+      "amplitude %.3f mm, rms residual %.3f of it; KE peak first period %.3e J, last %.3e J\n",
+      D, r_over_l0, r.particles, kNu, kPeriods, f.period, t_theory, o.period_ratio, f.decay, lamb,
+      o.decay_ratio, f.amplitude * 1e3, f.rms_residual, o.ke_first, o.ke_last);
+  return o;
+}
+
+template <int D>
+void check_fitted_oscillation(double r_over_l0, double tolerance) {
+  const FittedOscillation o = fitted_oscillation<D>(r_over_l0);
+  EXPECT_NEAR(o.period_ratio, 1.0, tolerance);
+  EXPECT_LE(o.ke_last, o.ke_first) << "the drop gains energy";
+}
+
 TEST(Fuerstenau2020, RayleighLamb2D) {
   EXPECT_NEAR(oscillation_ratio<2>(10), 1.0, 0.05);
   EXPECT_NEAR(oscillation_ratio<2>(16), 1.0, 0.05);
@@ -212,6 +266,31 @@ TEST(Fuerstenau2020, RayleighLamb2D_KhayyerGotoh2008) {
 }
 TEST(Fuerstenau2020, RayleighLamb2D_GlobalMin) {
   EXPECT_NEAR(oscillation_ratio<2>(16, Gradient::khayyer_gotoh2008_global_min), 1.0, 0.05);
+}
+// Three periods, fitted: the two resolutions of the gate where the
+// ellipse's amplitude e R (1.6 and 2.4 l0) exceeds the lattice outline's
+// wobble; R = 10 l0 (amplitude 1 l0) is reported beside them.
+TEST(Fuerstenau2020, RayleighLambFit2D) {
+  fitted_oscillation<2>(10);
+  check_fitted_oscillation<2>(16, 0.05);
+  check_fitted_oscillation<2>(24, 0.05);
+}
+TEST(Fuerstenau2020, RayleighLambFit3D) {
+  check_fitted_oscillation<3>(8, 0.10);
+  check_fitted_oscillation<3>(12, 0.10);
+}
+// The default suite's share (seconds): the coarser 2D resolution of the gate.
+TEST(Fuerstenau2020Fast, RayleighLambFit2D_R16) {
+  check_fitted_oscillation<2>(16, 0.05);
+}
+// Known defect (label known_defect): with a PND-deviation source term the
+// Dirichlet value sigma kappa above 0 turns the kernel truncation below the
+// surface into tension, and the drop gains energy; the reason
+// fuerstenau2020 defaults to tanaka_masunaga2010. When this fails, the
+// defect is gone: update docs/validation.md and remove the test.
+TEST(Fuerstenau2020KnownDefect, PndDeviationSourcePumpsEnergy) {
+  const FittedOscillation o = fitted_oscillation<2>(16, SourceTerm::kondo_koshizuka2011);
+  EXPECT_GT(o.ke_last, o.ke_first);
 }
 TEST(Fuerstenau2020, RayleighLamb3D) {
   EXPECT_NEAR(oscillation_ratio<3>(8), 1.0, 0.10);

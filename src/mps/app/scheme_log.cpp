@@ -94,6 +94,15 @@ void log_scheme(spdlog::logger& log, const Case& c, int dim, const SchemeConstan
         "weigh {:.4f} in it (contact angle {} deg), {} smoothing pass(es)",
         c.solver.surface_tension, c.solver.re_surface_tension, k.colour_c0, k.colour_wall_weight,
         c.solver.contact_angle_deg, c.solver.curvature_smoothing_passes);
+  if (c.solver.surface_tension_model == SurfaceTensionModel::fuerstenau2020 &&
+      (c.solver.source_term == SourceTerm::standard ||
+       c.solver.source_term == SourceTerm::kondo_koshizuka2011))
+    log.warn(
+        "fuerstenau2020 with the PND-deviation source term {}: measured to pump energy into "
+        "the surface (a 2D drop oscillation gains 4x its energy in 4 periods); its default, "
+        "when scheme.source_term is not given, is tanaka_masunaga2010 (docs/validation.md, "
+        "\"The source term under fuerstenau2020\")",
+        source_term_name(c.solver.source_term));
   if (c.solver.speed_limit > 0)
     log.info("speed limit: {:.4g} m/s ({})", c.solver.speed_limit,
              speed_limit_is_automatic

@@ -106,7 +106,8 @@ std::vector<P> scheme_params() {
           "PPE source term: PND deviation (Koshizuka & Oka 1996), Kondo & Koshizuka 2011, "
           "velocity divergence with a PND relaxation (Tanaka & Masunaga 2010), the rate of "
           "change of the PND (Khayyer & Gotoh 2009, HS), or HS with the error-compensating "
-          "terms (Khayyer & Gotoh 2011, ECS)"),
+          "terms (Khayyer & Gotoh 2011, ECS); with scheme.surface_tension = fuerstenau2020 "
+          "the default is tanaka_masunaga2010"),
       choice<Case, Gradient>(
           "scheme.gradient", MPS_FIELD(solver.gradient),
           {{"standard", Gradient::standard},
