@@ -3,6 +3,7 @@
 
     /usr/bin/python3 python/validate_contact_angle.py --mps build/bin/mps --out DIR
         [--angles 60 90 120] [--tolerance 10] [--end-time 1.5] [--viscosity 1e-3]
+        [--set KEY=VALUE ...]
 
 Runs cases/sessile_drop_2d.toml (a 24 x 12 mm water block on a wall, no
 gravity) with scheme.surface_tension = fuerstenau2020 and each input angle,
@@ -61,6 +62,8 @@ def main():
     ap.add_argument("--tolerance", type=float, default=10.0)
     ap.add_argument("--end-time", type=float, default=1.5)
     ap.add_argument("--viscosity", type=float, default=1e-3)
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="further case overrides, as mps run --set (repeatable)")
     args = ap.parse_args()
     failed = False
     for theta in args.angles:
@@ -69,7 +72,7 @@ def main():
                          ["scheme.surface_tension=fuerstenau2020",
                           f"scheme.contact_angle={theta}",
                           f"simulation.end_time={args.end_time}",
-                          f"fluid.kinematic_viscosity={args.viscosity}"])
+                          f"fluid.kinematic_viscosity={args.viscosity}"] + args.set)
         if rc != 0:
             print(f"input {theta:.0f} deg: mps exited with {rc}")
             failed = True
