@@ -4,6 +4,7 @@ wall thickness against time after impact, as CSV, a printed table, fits and a pl
 usage: /usr/bin/python3 python/crown.py RUN_DIR [RUN_DIR ...] [--labels A B ...]
            [--t-impact T] [--surface Y] [--axis X Z] [--radius R] [--sectors N]
            [--plot OUT.png] [--fit TMIN TMAX] [--lab-plot OUT.png] [--droplet-plot OUT.png]
+           [--base-band LO HI]
 
 RUN_DIR is any output directory of `mps run` (particles.pvd, the VTU frames with the `kind`
 field, case_resolved.toml). Every quantity the case does not give can be passed instead.
@@ -23,7 +24,9 @@ Definitions (y vertical; docs/milk_crown.md "Crown measurements" has the same li
 - rim radius r_rim: the median over sectors of the mean r of the sector's 3 highest crown
   particles (sectors with >= 3 crown particles);
 - base radius r_b: the median over sectors of the outer foot of the crown wall: of the
-  sector's crown particles within 3 l0 above y_s (the base band), split into radial runs
+  sector's fluid particles with l0 < y - y_s < 3 l0 (the base band; with --base-band LO HI,
+  LO D < y - y_s < HI D instead, a band that does not shrink with l0) at r > R, split into
+  radial runs
   where two successive radii are more than 2 l0 apart, the largest r of the outermost run
   with at least half the particles of the largest run (so that drops fallen back on the film
   outside the crown, a smaller run further out, are not the base);
@@ -77,11 +80,14 @@ def base_foot(radii, gap):
     return float([r for r in runs if 2 * len(r) >= most][-1][-1])
 
 
-def measure_frame(points, kind, axis, surface, l0, R, sectors=36, min_droplet=8):
+def measure_frame(points, kind, axis, surface, l0, R, sectors=36, min_droplet=8,
+                  base_band=None):
     """The crown measures of one frame (module docstring): dict of crown_height, rim_radius,
     base_radius, wall_thickness (particles), crown_particles, sectors (with a rim),
     fluid_particles, droplets, droplet_particles, resolved_droplets (of >= min_droplet
-    particles). Radii are NaN where no sector qualifies."""
+    particles). Radii are NaN where no sector qualifies. base_band: (lo, hi) heights above
+    y_s in metres of the base band; None: (l0, 3 l0)."""
+    band_lo, band_hi = base_band if base_band is not None else (l0, 3 * l0)
     points, kind = np.asarray(points), np.asarray(kind)
     p = points[kind == mps_post.FLUID]
     x, y, z = p[:, 0] - axis[0], p[:, 1] - surface, p[:, 2] - axis[1]
@@ -95,7 +101,7 @@ def measure_frame(points, kind, axis, surface, l0, R, sectors=36, min_droplet=8)
         if m.sum() >= 3:
             top = np.argsort(y[m])[-3:]
             rim.append(r[m][top].mean())
-        b = m & (y < 3 * l0)
+        b = (phi == s) & (r > R) & (y > band_lo) & (y < band_hi)
         if not b.any():
             continue
         rb = base_foot(r[b], BASE_GAP * l0)
@@ -160,8 +166,12 @@ def impact_time(first, t0, geo):
     return t0 + (-v + np.sqrt(v * v + 2 * g * max(yb, 0.0))) / g
 
 
-def measure(run, t_impact=None, surface=None, sectors=36, axis=None, radius=None):
+def measure(run, t_impact=None, surface=None, sectors=36, axis=None, radius=None,
+            base_band=None):
+    """base_band: (LO, HI) in units of D (--base-band), or None (the l0 band)."""
     geo = geometry(run, surface, axis, radius)
+    band = None if base_band is None else (base_band[0] * 2 * geo["R"],
+                                           base_band[1] * 2 * geo["R"])
     frames = mps_post.frames(run)
     if t_impact is None:
         t_impact = impact_time(mps_post.read_frame(frames[0][1]), frames[0][0], geo)
@@ -170,7 +180,7 @@ def measure(run, t_impact=None, surface=None, sectors=36, axis=None, radius=None
     for t, path in frames:
         f = mps_post.read_frame(path)
         m = measure_frame(f["points"], f["kind"], geo["axis"], geo["surface"], geo["l0"],
-                          geo["R"], sectors, min_droplet=2 ** geo["dim"])
+                          geo["R"], sectors, min_droplet=2 ** geo["dim"], base_band=band)
         rows.append([t, t - t_impact] + [m[c] for c in COLUMNS[2:]])
     rows = np.array(rows, dtype=float)
     np.savetxt(os.path.join(run, "crown.csv"), rows, delimiter=",", header=",".join(COLUMNS),
@@ -292,11 +302,15 @@ def main():
     ap.add_argument("--lab-plot")
     ap.add_argument("--droplet-plot")
     ap.add_argument("--fit", nargs=2, type=float, metavar=("TMIN", "TMAX"))
+    ap.add_argument("--base-band", nargs=2, type=float, metavar=("LO", "HI"),
+                    help="the base band's heights above the film in units of D "
+                         "(default: l0 to 3 l0)")
     a = ap.parse_args()
     labels = a.labels or [os.path.basename(os.path.normpath(r)) for r in a.runs]
     results = []
     for run, label in zip(a.runs, labels):
-        rows, info = measure(run, a.t_impact, a.surface, a.sectors, a.axis, a.radius)
+        rows, info = measure(run, a.t_impact, a.surface, a.sectors, a.axis, a.radius,
+                             a.base_band)
         results.append((label, rows, info))
         print(f"{label}: t_impact = {info['t_impact']:.6g} s, V = {info['V']:.4g} m/s, "
               f"D = {info['D']:.4g} m, l0 = {info['l0']:.4g} m -> {run}/crown.csv")

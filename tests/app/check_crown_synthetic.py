@@ -16,6 +16,8 @@ cell, so |r_b - R_out| <= l0; the top layer lies within l0 below y_s + H_c, so
 
 A ring of drops fallen back on the film 7 l0 outside the wall, 3 l0 high, is in the base
 band of every sector: the base radius must stay the wall's (the outermost run with at least half the particles of the largest).
+With --base-band LO HI (units of D) the l0 band written out gives the same base radius, and
+a band 5-9 l0 up the wall the same outer face within l0; a band above the crown, none.
 
 Droplets (python/fluid_clusters.py, link 1.5 l0), placed 10 l0 above the pool outside the
 wall where no other measure looks: a ball of lattice points, a single particle, a pair 1.2 l0
@@ -150,6 +152,32 @@ def main():
     q = (points[:, 0] >= AXIS[0]) & (points[:, 2] >= AXIS[1])
     mq = crown.measure_frame(points[q], kind[q], AXIS, YS, L0, R)
     check("quarter", mq, failures)
+
+    # --base-band in units of D: the l0 band written out gives the same base; a band up the
+    # wall, 5-9 l0 above the film (above the fallen drops), finds the same outer face.
+    D = 2 * R
+    for lo, hi in [(L0 / D, 3 * L0 / D), (5 * L0 / D, 9 * L0 / D)]:
+        r = subprocess.run([sys.executable, os.path.join(PYTHON, "crown.py"), run,
+                            "--base-band", str(lo), str(hi)], capture_output=True, text=True)
+        if r.returncode != 0:
+            sys.exit("crown.py --base-band failed: " + r.stderr)
+        rows = np.loadtxt(os.path.join(run, "crown.csv"), delimiter=",", skiprows=1, ndmin=2)
+        rb = dict(zip(crown.COLUMNS, rows[0]))["base_radius"]
+        ok = abs(rb - R_OUT) <= L0 and (lo > L0 / D or rb == m["base_radius"])
+        print(f"--base-band {lo:.4f} {hi:.4f}: base radius = {rb:.4f} (expected {R_OUT}"
+              f"{'' if lo > L0 / D else ', the default band' + chr(39) + 's'}) "
+              f"{'ok' if ok else 'FAIL'}")
+        if not ok:
+            failures.append(f"--base-band {lo:.4f} {hi:.4f}")
+    # A band above the crown's top holds no particle: no base radius (NaN).
+    r = subprocess.run([sys.executable, os.path.join(PYTHON, "crown.py"), run, "--base-band",
+                        str(20 * L0 / D), str(24 * L0 / D)], capture_output=True, text=True)
+    rows = np.loadtxt(os.path.join(run, "crown.csv"), delimiter=",", skiprows=1, ndmin=2)
+    rb = dict(zip(crown.COLUMNS, rows[0]))["base_radius"]
+    print(f"--base-band above the crown: base radius = {rb} (expected nan) "
+          f"{'ok' if np.isnan(rb) else 'FAIL'}")
+    if not np.isnan(rb):
+        failures.append("--base-band above the crown")
     if failures:
         sys.exit("FAILED: " + ", ".join(failures))
     print("all crown measures within the lattice tolerances")
