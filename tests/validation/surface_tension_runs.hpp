@@ -393,7 +393,7 @@ inline double measured_period(const std::vector<DropSample>& smp, double t_theor
 /// uses every sample, so the lattice's own wobble of the outline (about
 /// l0 / R of rms) averages out, and it gives the decay rate as well.
 struct DampedFit {
-  double period = 0;  ///< 2 pi / omega; 0 when no minimum was found
+  double period = 0;  ///< 2 pi / omega of the best fit
   double decay = 0;   ///< gamma, 1/s (amplitude)
   double amplitude = 0;
   double rms_residual = 0;  ///< over the amplitude

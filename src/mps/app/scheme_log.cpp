@@ -100,9 +100,8 @@ void log_scheme(spdlog::logger& log, const Case& c, int dim, const SchemeConstan
     log.warn(
         "fuerstenau2020 with the PND-deviation source term {}: measured to pump energy into "
         "the surface (a 2D drop oscillation gained 3.6 times its energy in 4 periods); its "
-        "default, "
-        "when scheme.source_term is not given, is tanaka_masunaga2010 (docs/validation.md, "
-        "\"The source term under fuerstenau2020\")",
+        "default, when scheme.source_term is not given, is tanaka_masunaga2010 "
+        "(docs/validation.md, \"The source term under fuerstenau2020\")",
         source_term_name(c.solver.source_term));
   if (c.solver.speed_limit > 0)
     log.info("speed limit: {:.4g} m/s ({})", c.solver.speed_limit,
