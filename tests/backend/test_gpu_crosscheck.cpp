@@ -120,17 +120,85 @@ TEST(GpuCrossCheck, DamBreak3D) {
   compare<3>(dam_break(3, 0.05715), params(3, 0.05715 / 8), 10);
 }
 
-TEST(GpuCrossCheck, SurfaceTensionDrop2D) {
+// Every combination of the PPE's source term, the gradient and the
+// preconditioner on the 2D dam break (issue #21 item 2), 15 steps each: a
+// kernel that only one combination reaches (the divergence of
+// tanaka_masunaga2010, the moment matrix of iribe_nakaza2011, the multigrid
+// cycle) is stepped on both backends at least once.
+struct SchemeCombination {
+  SourceTerm source;
+  Gradient gradient;
+  Preconditioner preconditioner;
+};
+
+class GpuSchemeCrossCheck : public ::testing::TestWithParam<SchemeCombination> {};
+
+TEST_P(GpuSchemeCrossCheck, DamBreak2D) {
+  SolverParams s = params(2, 0.05715 / 20);
+  s.source_term = GetParam().source;
+  s.gradient = GetParam().gradient;
+  s.preconditioner = GetParam().preconditioner;
+  compare<2>(dam_break(2, 0.05715), s, 15);
+}
+
+std::vector<SchemeCombination> scheme_combinations() {
+  std::vector<SchemeCombination> out;
+  for (SourceTerm t : {SourceTerm::standard, SourceTerm::kondo_koshizuka2011,
+                       SourceTerm::tanaka_masunaga2010, SourceTerm::khayyer_gotoh2011})
+    for (Gradient g : {Gradient::standard, Gradient::iribe_nakaza2011})
+      for (Preconditioner p : {Preconditioner::jacobi, Preconditioner::multigrid})
+        out.push_back({t, g, p});
+  return out;
+}
+
+std::string combination_name(const ::testing::TestParamInfo<SchemeCombination>& info) {
+  const char* source[] = {"standard", "kondo_koshizuka2011", "tanaka_masunaga2010",
+                          "khayyer_gotoh2009", "khayyer_gotoh2011"};
+  const SchemeCombination& c = info.param;
+  return std::string(source[static_cast<int>(c.source)]) + "_" +
+         (c.gradient == Gradient::standard ? "standard" : "iribe_nakaza2011") + "_" +
+         (c.preconditioner == Preconditioner::jacobi ? "jacobi" : "multigrid");
+}
+
+INSTANTIATE_TEST_SUITE_P(AllCombinations, GpuSchemeCrossCheck,
+                         ::testing::ValuesIn(scheme_combinations()), combination_name);
+
+// The surface-tension models on a drop without gravity: kondo2007 (2D, 3D)
+// and fuerstenau2020 (its curvature, the Young-Laplace boundary values of the
+// PPE, the surface's own pressure in the gradient; 2D, 3D).
+Geometry free_drop(double radius) {
   Geometry g;
   FluidSphere drop;
   drop.center = {0, 0, 0};
-  drop.radius = 0.01;
+  drop.radius = radius;
   g.fluid_spheres.push_back(drop);
-  SolverParams s = params(2, 0.001);
+  return g;
+}
+
+SolverParams drop_params(int dim, SurfaceTensionModel model) {
+  SolverParams s = params(dim, 0.001);
   s.gravity = {0, 0, 0};
-  s.surface_tension_model = SurfaceTensionModel::kondo2007;
+  s.surface_tension_model = model;
   s.surface_tension = 0.0728;
-  compare<2>(g, s, 30);
+  if (model == SurfaceTensionModel::fuerstenau2020)
+    s.source_term = SourceTerm::tanaka_masunaga2010;  // its case default (case_reader.cpp)
+  return s;
+}
+
+TEST(GpuCrossCheck, SurfaceTensionDrop2D) {
+  compare<2>(free_drop(0.01), drop_params(2, SurfaceTensionModel::kondo2007), 30);
+}
+
+TEST(GpuCrossCheck, Fuerstenau2020Drop2D) {
+  compare<2>(free_drop(0.01), drop_params(2, SurfaceTensionModel::fuerstenau2020), 30);
+}
+
+TEST(GpuCrossCheck, Fuerstenau2020Drop3D) {
+  compare<3>(free_drop(0.006), drop_params(3, SurfaceTensionModel::fuerstenau2020), 10);
+}
+
+TEST(GpuCrossCheck, SurfaceTensionDrop3D) {
+  compare<3>(free_drop(0.006), drop_params(3, SurfaceTensionModel::kondo2007), 10);
 }
 
 }  // namespace
