@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "mps/kernels/small_matrix.hpp"
 #include "mps/setup/particle_builder.hpp"
 #include "mps/time/solver.hpp"
 
@@ -406,29 +407,19 @@ inline DampedFit fit_damped_mode2(const std::vector<DropSample>& smp, double t_t
     s.push_back(q.rms[0] - q.rms[1]);
   }
   // Linear least squares in (c, a, b) for one (omega, gamma): the normal
-  // equations of three unknowns, solved by Cramer's rule.
+  // equations of three unknowns (kernels/small_matrix.hpp's inverse).
   auto residual = [&](double omega, double gamma, double coef[3]) {
-    double m[3][3] = {}, r[3] = {};
+    kernels::Mat<3> m = kernels::Mat<3>::zero();
+    Vec<3> r = Vec<3>::zero();
     for (std::size_t k = 0; k < t.size(); ++k) {
       const double e = std::exp(-gamma * t[k]);
-      const double f[3] = {1, e * std::cos(omega * t[k]), e * std::sin(omega * t[k])};
-      for (int i = 0; i < 3; ++i) {
-        r[i] += f[i] * s[k];
-        for (int j = 0; j < 3; ++j) m[i][j] += f[i] * f[j];
-      }
+      const Vec<3> f{1, e * std::cos(omega * t[k]), e * std::sin(omega * t[k])};
+      r += f * s[k];
+      kernels::add_outer(m, f, 1);
     }
-    auto det3 = [](const double a[3][3]) {
-      return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
-             a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
-             a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
-    };
-    const double det = det3(m);
-    for (int c = 0; c < 3; ++c) {
-      double mc[3][3];
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) mc[i][j] = j == c ? r[i] : m[i][j];
-      coef[c] = det != 0 ? det3(mc) / det : 0;
-    }
+    const Real det = kernels::determinant(m);
+    const Vec<3> x = det != 0 ? kernels::mul(kernels::inverse(m, det), r) : Vec<3>::zero();
+    for (int c = 0; c < 3; ++c) coef[c] = x[c];
     double sum = 0;
     for (std::size_t k = 0; k < t.size(); ++k) {
       const double e = std::exp(-gamma * t[k]);
