@@ -106,6 +106,16 @@ def write_run(d, points, kind):
                 f"radius = {R}\nvelocity = [0.0, -1.0, 0.0]\n")
 
 
+def base_with_band(run, lo, hi):
+    """The base radius crown.py's command line gives with --base-band LO HI (units of D)."""
+    r = subprocess.run([sys.executable, os.path.join(PYTHON, "crown.py"), run,
+                        "--base-band", str(lo), str(hi)], capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit("crown.py --base-band failed: " + r.stderr)
+    rows = np.loadtxt(os.path.join(run, "crown.csv"), delimiter=",", skiprows=1, ndmin=2)
+    return dict(zip(crown.COLUMNS, rows[0]))["base_radius"]
+
+
 def check(name, m, failures):
     w_nom = (R_OUT - R_IN) / L0 + 1
     tests = [
@@ -154,30 +164,20 @@ def main():
     check("quarter", mq, failures)
 
     # --base-band in units of D: the l0 band written out gives the same base; a band up the
-    # wall, 5-9 l0 above the film (above the fallen drops), finds the same outer face.
+    # wall, 5-9 l0 above the film (above the fallen drops), finds the same outer face; a band
+    # above the crown's top holds no particle: no base radius (NaN).
     D = 2 * R
-    for lo, hi in [(L0 / D, 3 * L0 / D), (5 * L0 / D, 9 * L0 / D)]:
-        r = subprocess.run([sys.executable, os.path.join(PYTHON, "crown.py"), run,
-                            "--base-band", str(lo), str(hi)], capture_output=True, text=True)
-        if r.returncode != 0:
-            sys.exit("crown.py --base-band failed: " + r.stderr)
-        rows = np.loadtxt(os.path.join(run, "crown.csv"), delimiter=",", skiprows=1, ndmin=2)
-        rb = dict(zip(crown.COLUMNS, rows[0]))["base_radius"]
-        ok = abs(rb - R_OUT) <= L0 and (lo > L0 / D or rb == m["base_radius"])
-        print(f"--base-band {lo:.4f} {hi:.4f}: base radius = {rb:.4f} (expected {R_OUT}"
-              f"{'' if lo > L0 / D else ', the default band' + chr(39) + 's'}) "
+    for lo, hi, want in [(1, 3, "the default band's"), (5, 9, "the wall's face"),
+                         (20, 24, "none")]:
+        rb = base_with_band(run, lo * L0 / D, hi * L0 / D)
+        if want == "none":
+            ok = np.isnan(rb)
+        else:
+            ok = abs(rb - R_OUT) <= L0 and (lo > 1 or rb == m["base_radius"])
+        print(f"--base-band {lo}-{hi} l0: base radius = {rb:.4f} (expected {want}) "
               f"{'ok' if ok else 'FAIL'}")
         if not ok:
-            failures.append(f"--base-band {lo:.4f} {hi:.4f}")
-    # A band above the crown's top holds no particle: no base radius (NaN).
-    r = subprocess.run([sys.executable, os.path.join(PYTHON, "crown.py"), run, "--base-band",
-                        str(20 * L0 / D), str(24 * L0 / D)], capture_output=True, text=True)
-    rows = np.loadtxt(os.path.join(run, "crown.csv"), delimiter=",", skiprows=1, ndmin=2)
-    rb = dict(zip(crown.COLUMNS, rows[0]))["base_radius"]
-    print(f"--base-band above the crown: base radius = {rb} (expected nan) "
-          f"{'ok' if np.isnan(rb) else 'FAIL'}")
-    if not np.isnan(rb):
-        failures.append("--base-band above the crown")
+            failures.append(f"--base-band {lo}-{hi} l0")
     if failures:
         sys.exit("FAILED: " + ", ".join(failures))
     print("all crown measures within the lattice tolerances")

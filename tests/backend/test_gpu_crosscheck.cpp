@@ -180,8 +180,7 @@ SolverParams drop_params(int dim, SurfaceTensionModel model) {
   s.gravity = {0, 0, 0};
   s.surface_tension_model = model;
   s.surface_tension = 0.0728;
-  if (model == SurfaceTensionModel::fuerstenau2020)
-    s.source_term = SourceTerm::tanaka_masunaga2010;  // its case default (case_reader.cpp)
+  s.source_term = default_source_term(model, s.source_term);  // as a case file gets it
   return s;
 }
 

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <vector>
 
 #include "surface_tension_runs.hpp"
@@ -31,8 +32,7 @@ DropSetup fuerstenau_drop(int dim, double r_over_l0) {
   d.radius = static_cast<Real>(r_over_l0 * d.l0);
   d.jitter = 0.05;
   d.verbose = std::getenv("MPS_VERBOSE") != nullptr;  // a step trace every 50 steps
-  // The model's default source term in case files (case_reader.cpp).
-  d.source = SourceTerm::tanaka_masunaga2010;
+  d.source = default_source_term(d.model, d.source);  // as a case file gets it
   return d;
 }
 
@@ -183,18 +183,29 @@ TEST(Fuerstenau2020, LaplacePressure2D_R10_GlobalMin) {
   check_laplace<2>(10, Gradient::khayyer_gotoh2008_global_min);
 }
 
+constexpr double kOscillationNu = 1e-5;  ///< m^2/s, of the mode-2 drops
+
+/// The mode-2 ellipse of semi-axes R(1 + e), R/(1 + e), e = 0.1, no jitter,
+/// nu = kOscillationNu, run for `periods` Rayleigh-Lamb periods; t_theory
+/// returns that period.
+DropSetup mode2_drop(int dim, double r_over_l0, double periods, double& t_theory) {
+  DropSetup d = fuerstenau_drop(dim, r_over_l0);
+  d.jitter = 0;
+  t_theory = set_mode2_ellipse(d, r_over_l0 * d.l0, 0.1);
+  d.nu = static_cast<Real>(kOscillationNu);
+  d.end_time = static_cast<Real>(periods * t_theory);
+  d.average_from = d.end_time;
+  return d;
+}
+
 /// Mode-2 period (measured_period, the kondo2007 validation's measure) against
 /// Rayleigh-Lamb, omega^2 = 6 sigma / (rho R^3) in 2D and 8 sigma / (rho R^3)
-/// in 3D; the ellipse of semi-axes R(1 + e), R/(1 + e), e = 0.1.
+/// in 3D, over 0.8 of a period.
 template <int D>
 double oscillation_ratio(double r_over_l0, Gradient g = SolverParams{}.gradient) {
-  DropSetup d = fuerstenau_drop(D, r_over_l0);
+  double t_theory = 0;
+  DropSetup d = mode2_drop(D, r_over_l0, 0.8, t_theory);
   d.gradient = g;
-  d.jitter = 0;
-  const double t_theory = set_mode2_ellipse(d, r_over_l0 * d.l0, 0.1);
-  d.nu = 1e-5;
-  d.end_time = static_cast<Real>(0.8 * t_theory);
-  d.average_from = d.end_time;
   const DropResult r = run_drop<D>(d);
   const double period = measured_period(r.samples, t_theory);
   const double ratio = period / t_theory;
@@ -220,16 +231,12 @@ struct FittedOscillation {
 /// not exceed the first one's.
 template <int D>
 FittedOscillation fitted_oscillation(double r_over_l0,
-                                     SourceTerm source = SourceTerm::tanaka_masunaga2010) {
+                                     std::optional<SourceTerm> source = std::nullopt) {
   constexpr double kPeriods = 3;
-  constexpr double kNu = 1e-5;
-  DropSetup d = fuerstenau_drop(D, r_over_l0);
-  d.source = source;
-  d.jitter = 0;
-  const double t_theory = set_mode2_ellipse(d, r_over_l0 * d.l0, 0.1);
-  d.nu = static_cast<Real>(kNu);
-  d.end_time = static_cast<Real>(kPeriods * t_theory);
-  d.average_from = d.end_time;
+  constexpr double kNu = kOscillationNu;
+  double t_theory = 0;
+  DropSetup d = mode2_drop(D, r_over_l0, kPeriods, t_theory);
+  if (source) d.source = *source;
   const DropResult r = run_drop<D>(d);
   const DampedFit f = fit_damped_mode2(r.samples, t_theory);
   const double rr = r_over_l0 * d.l0;

@@ -63,6 +63,15 @@ enum class MultigridPrecision { single_precision, double_precision };
 
 enum class OutOfDomain { remove, error };
 
+/// The source term a case gets when it names none: the solver's default,
+/// except with fuerstenau2020, whose Dirichlet values sigma kappa > 0 a
+/// PND-deviation source term turns into an energy pump at the surface
+/// (docs/validation.md, "The source term under fuerstenau2020").
+inline SourceTerm default_source_term(SurfaceTensionModel m, SourceTerm solver_default) {
+  return m == SurfaceTensionModel::fuerstenau2020 ? SourceTerm::tanaka_masunaga2010
+                                                  : solver_default;
+}
+
 struct SolverParams {
   int dimension = 2;
   Real particle_spacing = 0.01;  ///< l0 (m)

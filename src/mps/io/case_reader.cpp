@@ -328,14 +328,11 @@ Case read_case(const std::string& path, const std::vector<std::string>& override
     else if (p.type == io::Type::vector)
       p.set(c, p.get(c, dim));  // normalise: the third entry of a 2D default is 0 too
   }
-  // fuerstenau2020 takes the velocity divergence as its source term unless the
-  // case names one: a PND-deviation source reads the kernel's truncation
-  // below the surface as an expansion, and against boundary values sigma kappa
-  // above 0 the tension it asks for pumps energy into the surface
-  // (docs/validation.md, "The source term under fuerstenau2020").
-  if (c.solver.surface_tension_model == SurfaceTensionModel::fuerstenau2020 &&
-      !param_node(root, *schema.find("scheme.source_term"), reader))
-    c.solver.source_term = SourceTerm::tanaka_masunaga2010;
+  // The source term depends on the surface-tension model unless the case
+  // names one (core/params.hpp).
+  if (!param_node(root, *schema.find("scheme.source_term"), reader))
+    c.solver.source_term =
+        default_source_term(c.solver.surface_tension_model, c.solver.source_term);
   for (const auto& g : schema.groups)
     if (const toml::node* n = lookup(root, g.key)) read_group(c, g, *n, dim, reader);
   for (const auto& check : schema.checks) {
