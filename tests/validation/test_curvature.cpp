@@ -85,6 +85,48 @@ TEST(Curvature, SprayStaysOnTheSurface) {
   expect_spray_on_the_surface<3>();
 }
 
+// A band one layer thick (a flat face in 3D, where the band is the outer
+// layer alone, and the layers next to a wall, whose normals the wall
+// adhesion tilts): particles on the plane x = 0 whose normals are those of a
+// cylinder of radius R about the z axis, n = (1, y/R, 0)/|.|, carry the
+// curvature 1/R. A fit in all D coordinates is singular there (it gave 0, so
+// the 3D sessile drops had no contact angle on their flat faces); the fit
+// along the surface is exact for a linear normal, and the normalisation's
+// cubic term, (h/R)^2 / 2 at most over the kernel, is the tolerance.
+template <int D>
+void expect_one_layer_curvature(double r_over_h) {
+  const Real h = Real(3.2e-3), radius = static_cast<Real>(r_over_h * h);
+  const Real step = h / 4;
+  std::vector<Vec<D>> offset, normal;
+  for (int a = -4; a <= 4; ++a)
+    for (int b = (D == 3 ? -4 : 0); b <= (D == 3 ? 4 : 0); ++b) {
+      Vec<D> r = Vec<D>::zero();
+      r[1] = a * step;
+      if (D == 3) r[D - 1] = b * step;
+      if (norm(r) >= h) continue;
+      Vec<D> n = Vec<D>::zero();
+      n[0] = 1;
+      n[1] = r[1] / radius;
+      offset.push_back(r);
+      normal.push_back(n * (Real(1) / norm(n)));
+    }
+  Vec<D> n_i = Vec<D>::zero();
+  n_i[0] = 1;
+  kernels::NormalFitSum<D> sum(h, exec::View<const Vec<D>>{normal.data(), normal.size()}, n_i);
+  for (std::size_t j = 0; j < offset.size(); ++j)
+    if (norm2(offset[j]) > 0) sum(static_cast<Index>(j), offset[j], norm2(offset[j]));
+  const double kappa = kernels::surface_curvature(sum, Real(0));
+  EXPECT_NEAR(kappa * radius, 1.0, 0.5 / (r_over_h * r_over_h))
+      << D << "D, R = " << r_over_h << " h";
+}
+
+TEST(Curvature, OneLayerBandCarriesItsCurvature) {
+  for (double r : {3.0, 10.0}) {
+    expect_one_layer_curvature<2>(r);
+    expect_one_layer_curvature<3>(r);
+  }
+}
+
 // Brackbill et al.'s wall adhesion: the normal it gives makes the contact
 // angle with the wall, lies in the plane of the wall's normal and the
 // colour's, points out of the fluid along the wall, and is a unit vector.

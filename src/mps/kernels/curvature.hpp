@@ -13,18 +13,22 @@
 // angle instead, the wall adhesion of Brackbill, Kothe & Zemach (1992,
 // J. Comput. Phys. 100:335): n = -n_w cos(theta) + t_w sin(theta). At a
 // surface particle i the normals of i and its band neighbours are fitted by
-// weighted linear least squares, n_j = a + G r_ij (Wendland weights), and
-//   kappa_i = tr((I - a a^T / |a|^2) G),
+// weighted linear least squares along the surface (Wendland weights): in
+// the plane normal to their mean normal, with orthonormal tangents t_a,
+// n_j = a + sum_a (dn/dt_a) (t_a . r_ij), and
+//   kappa_i = sum_a t_a . dn/dt_a,
 // the surface divergence of the normal: exact for a linear field on any
-// one-sided neighbourhood. The intercept a is fitted, not i's own normal:
-// anchoring the fit at n_i biased kappa upward by ~0.01/l0 at a jitter of
-// 0.1 l0. The projection drops the normal derivative of n, whose noise in
-// the inner band particles is one-signed. kappa_i is that of the level
-// through x_i; the surface lies a depth delta = (c_i - c0/2) / |grad c|
-// further out, and kappa / (1 + kappa delta / (d-1)) moves it there (exact
-// for a circle or a sphere). Then passes of a weighted average over surface
-// neighbours smooth the lattice noise along the surface. Why each step, and
-// what was measured: docs/validation.md, "Curvature".
+// one-sided neighbourhood, and defined where the band is one layer thick.
+// (A fit in all D coordinates, tr((I - a a^T/|a|^2) G) with n_j = a + G r_ij,
+// is singular there: it gave kappa = 0 on flat faces in 3D and so no contact
+// angle on them.) The intercept a is fitted, not i's own normal: anchoring
+// the fit at n_i biased kappa upward by ~0.01/l0 at a jitter of 0.1 l0.
+// kappa is that of the level through the neighbours' mean position; the
+// surface lies further out by i's depth delta = (c_i - c0/2) / |grad c|
+// less the mean offset along n, and kappa / (1 + kappa delta / (d-1)) moves
+// it there (exact for a circle or a sphere). Then passes of a weighted
+// average over surface neighbours smooth the lattice noise along the
+// surface. Why each step, and what was measured: docs/validation.md, "Curvature".
 #include <cmath>
 
 #include "mps/core/particle_set.hpp"
@@ -143,7 +147,7 @@ MPS_HD inline BandNormal<D> band_normal(const ColourSum<D>& s, Real c0, Real cos
 }
 
 /// Pair functor over fluid neighbours within h: the weighted moments of a
-/// linear least-squares fit n_j = a + G r_ij over the neighbours that carry
+/// linear least-squares fit of n_j against r_ij over the neighbours that carry
 /// a normal and particle i itself (r = 0, weight W(0) = 1), with the
 /// intercept a free: i's own normal, as noisy as any, does not anchor the fit.
 template <int D>
@@ -173,51 +177,83 @@ struct NormalFitSum {
   }
 };
 
-/// kappa at the half level from the sums of particle i: G = T M^-1 with the
-/// centred moments M = sum w (r - r_mean) (x) (r - r_mean) and
-/// T = sum w (n - n_mean) (x) (r - r_mean); the fitted normal at i,
-/// a = n_mean - G r_mean, gives the tangent plane (I - a a^T / |a|^2) whose
-/// trace of G is kappa. 0 where the neighbourhood cannot fix a gradient
-/// (det M tiny against its scale).
+/// An orthonormal basis of the plane normal to the unit vector n: D - 1
+/// vectors (2D: n turned by 90 degrees; 3D: n x e, e the axis least
+/// aligned with n, and n x that).
+template <int D>
+MPS_HD inline void tangent_basis(const Vec<D>& n, Vec<D> t[D - 1]) {
+  if constexpr (D == 2) {
+    t[0] = Vec<D>{-n[1], n[0]};
+  } else {
+    int axis = 0;
+    for (int a = 1; a < D; ++a)
+      if (std::fabs(n[a]) < std::fabs(n[axis])) axis = a;
+    Vec<D> e = Vec<D>::zero();
+    e[axis] = Real(1);
+    const Vec<D> u{n[1] * e[2] - n[2] * e[1], n[2] * e[0] - n[0] * e[2], n[0] * e[1] - n[1] * e[0]};
+    t[0] = u * (Real(1) / norm(u));
+    t[1] = Vec<D>{n[1] * t[0][2] - n[2] * t[0][1], n[2] * t[0][0] - n[0] * t[0][2],
+                  n[0] * t[0][1] - n[1] * t[0][0]};
+  }
+}
+
+/// kappa at the half level from the sums of particle i, fitted along the
+/// surface only: the offsets projected on the plane normal to the mean
+/// normal n_mean, the normals fitted linearly in those D - 1 coordinates,
+/// n_j = a + sum_a (dn/dt_a) (t_a . r_ij), and
+///   kappa = sum_a t_a . dn/dt_a,
+/// the surface divergence of n. The normal of nested level sets does not
+/// change along the normal, so a fit in the plane loses nothing; a fit in
+/// all D coordinates is singular where the band is one layer thick (a flat
+/// face in 3D: kappa came out 0 there, also at a contact line) and ill-
+/// conditioned where it nearly is. The fit's level is that of the
+/// neighbours' weighted mean position, a depth delta - n . r_mean below the
+/// surface; kappa / (1 + kappa depth / (d-1)) moves it there (exact for a
+/// circle or a sphere). 0 where the neighbourhood cannot fix a slope.
 template <int D>
 MPS_HD inline Real surface_curvature(const NormalFitSum<D>& s, Real depth) {
   const Real inv_w = Real(1) / s.weight;
   const Vec<D> r_mean = s.offset * inv_w;
   const Vec<D> n_mean = s.normals * inv_w;
-  Mat<D> m, t;
-  Real scale = 0;
-  for (int a = 0; a < D; ++a) {
-    for (int b = 0; b < D; ++b) {
-      m.a[a][b] = s.moments.a[a][b] - s.weight * r_mean[a] * r_mean[b];
-      t.a[a][b] = s.normal_moments.a[a][b] - s.weight * n_mean[a] * r_mean[b];
-    }
-    scale += m.a[a][a];
-  }
-  const Real det = determinant(m);
-  Real unit = Real(1);
-  for (int a = 0; a < D; ++a) unit *= scale / Real(D);
-  if (!(scale > Real(0)) || !(det > Real(1e-3) * unit)) return Real(0);
-  const Mat<D> inv = inverse(m, det);
-  Mat<D> g;
+  const Real len = norm(n_mean);
+  if (!(len > Real(0))) return Real(0);
+  const Vec<D> n = n_mean * (Real(1) / len);
+  Vec<D> t[D - 1];
+  tangent_basis(n, t);
+  // Centred moments m = sum w (r - r_mean)(r - r_mean)^T and
+  // T = sum w (n_j - n_mean)(r - r_mean)^T, then their tangential parts.
+  Mat<D> m, tm;
   for (int a = 0; a < D; ++a)
     for (int b = 0; b < D; ++b) {
-      Real v = 0;
-      for (int k = 0; k < D; ++k) v += t.a[a][k] * inv.a[k][b];
-      g.a[a][b] = v;
+      m.a[a][b] = s.moments.a[a][b] - s.weight * r_mean[a] * r_mean[b];
+      tm.a[a][b] = s.normal_moments.a[a][b] - s.weight * n_mean[a] * r_mean[b];
     }
-  Vec<D> n_i = n_mean - mul(g, r_mean);
-  const Real len2 = norm2(n_i);
-  if (!(len2 > Real(0))) return Real(0);
-  // tr((I - n n^T) G) = tr(G) - n^T G n.
-  Real trace = 0, along = 0;
-  for (int a = 0; a < D; ++a) {
-    trace += g.a[a][a];
-    for (int b = 0; b < D; ++b) along += n_i[a] * g.a[a][b] * n_i[b];
+  constexpr int T = D - 1;
+  Real mt[T][T];  // t_a^T m t_b
+  Real nt[T][T];  // t_a^T T t_b: the tangential part of dn/dt_b
+  for (int a = 0; a < T; ++a)
+    for (int b = 0; b < T; ++b) {
+      const Vec<D> mb = mul(m, t[b]);
+      const Vec<D> tb = mul(tm, t[b]);
+      mt[a][b] = dot(t[a], mb);
+      nt[a][b] = dot(t[a], tb);
+    }
+  Real kappa = 0;
+  if constexpr (T == 1) {
+    // Neighbours spread along the normal alone fix no slope along the surface.
+    if (!(mt[0][0] > Real(1e-3) * (m.a[0][0] + m.a[1][1]))) return Real(0);
+    kappa = nt[0][0] / mt[0][0];
+  } else {
+    const Real det = mt[0][0] * mt[1][1] - mt[0][1] * mt[1][0];
+    const Real scale = Real(0.5) * (mt[0][0] + mt[1][1]);
+    if (!(scale > Real(0)) || !(det > Real(1e-3) * scale * scale)) return Real(0);
+    // kappa = sum_ab nt[a][b] (mt^-1)[b][a]
+    const Real i00 = mt[1][1] / det, i11 = mt[0][0] / det;
+    const Real i01 = -mt[0][1] / det, i10 = -mt[1][0] / det;
+    kappa = nt[0][0] * i00 + nt[0][1] * i10 + nt[1][0] * i01 + nt[1][1] * i11;
   }
-  const Real kappa = trace - along / len2;
-  const Real stretch = Real(1) + kappa * depth / Real(D - 1);
-  // A level that would not reach the surface (a sliver thinner than the
-  // depth) keeps the particle's own curvature.
+  const Real level_depth = depth - dot(n, r_mean);
+  const Real stretch = Real(1) + kappa * level_depth / Real(D - 1);
   return stretch > Real(0.5) ? kappa / stretch : kappa;
 }
 

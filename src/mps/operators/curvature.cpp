@@ -74,11 +74,27 @@ void smooth_on_surface(exec::Backend b, ParticleView<D> p, NeighborList nl,
 }
 
 template <int D>
-void young_laplace_pressure(exec::Backend b, ParticleView<D> p, Real sigma,
-                            exec::View<const Real> kappa, exec::View<Real> out) {
+void young_laplace_pressure(exec::Backend b, ParticleView<D> p, NeighborList nl,
+                            const SchemeConstants& c, Real sigma, exec::View<const Real> kappa,
+                            exec::View<Real> out) {
+  const Real h = c.re_surface_tension;
+  const Real h2 = h * h;
+  const exec::View<const std::uint8_t> surface = p.surface;
   exec::parallel_for(
       b, "young_laplace", p.n, MPS_LAMBDA(std::size_t i) {
-        out[i] = p.is_fluid(i) && p.surface[i] != 0 ? sigma * kappa[i] : Real(0);
+        Real value = 0;
+        if (surface[i] != 0 && p.is_fluid(i)) {
+          value = sigma * kappa[i];
+        } else if (surface[i] != 0 && !p.is_dummy(i)) {
+          // A wall at the contact line bounds the liquid, whose pressure
+          // there is sigma kappa: with 0 instead, the liquid's surface
+          // particles pressed towards the wall and out along it (3D sessile
+          // drops, docs/validation.md).
+          kernels::SurfaceAverageSum sum{h, kappa, surface};
+          for_each_neighbor(p, nl, i, h2, FluidNeighbor{}, sum);
+          if (sum.weight > Real(0)) value = sigma * sum.sum / sum.weight;
+        }
+        out[i] = value;
       });
 }
 
@@ -91,8 +107,9 @@ void young_laplace_pressure(exec::Backend b, ParticleView<D> p, Real sigma,
   template void smooth_on_surface<D>(exec::Backend, ParticleView<D>, NeighborList,                \
                                      const SchemeConstants&, exec::View<const Real>,              \
                                      exec::View<Real>);                                           \
-  template void young_laplace_pressure<D>(exec::Backend, ParticleView<D>, Real,                   \
-                                          exec::View<const Real>, exec::View<Real>);
+  template void young_laplace_pressure<D>(exec::Backend, ParticleView<D>, NeighborList,           \
+                                          const SchemeConstants&, Real, exec::View<const Real>,   \
+                                          exec::View<Real>);
 MPS_CURVATURE_INSTANTIATE(2)
 MPS_CURVATURE_INSTANTIATE(3)
 #undef MPS_CURVATURE_INSTANTIATE

@@ -64,7 +64,10 @@ std::size_t pnd_and_free_surface(exec::Backend b, ParticleView<D> p, NeighborLis
 /// kappa (sum of the principal curvatures, positive where the fluid is
 /// convex) at fluid surface particles with a normal, 0 elsewhere;
 /// smooth_on_surface: one pass of the weighted average along the surface;
-/// young_laplace_pressure: sigma kappa at fluid surface particles, else 0.
+/// young_laplace_pressure: sigma kappa at fluid surface particles; at wall
+/// surface particles the Wendland-weighted mean of sigma kappa over the fluid
+/// surface particles within re_surface_tension (the liquid's pressure where
+/// the contact line meets the wall), 0 without any; 0 elsewhere.
 template <int D>
 void surface_normals(exec::Backend b, ParticleView<D> p, NeighborList nl, const SchemeConstants& c,
                      exec::View<Vec<D>> normal, exec::View<Real> depth);
@@ -77,8 +80,9 @@ void smooth_on_surface(exec::Backend b, ParticleView<D> p, NeighborList nl,
                        const SchemeConstants& c, exec::View<const Real> value,
                        exec::View<Real> out);
 template <int D>
-void young_laplace_pressure(exec::Backend b, ParticleView<D> p, Real sigma,
-                            exec::View<const Real> kappa, exec::View<Real> out);
+void young_laplace_pressure(exec::Backend b, ParticleView<D> p, NeighborList nl,
+                            const SchemeConstants& c, Real sigma, exec::View<const Real> kappa,
+                            exec::View<Real> out);
 
 /// grad[i] for fluid particles with the chosen model, with the minimum-
 /// pressure shift p_hat_i = min(p_i, p_j over non-dummy j within

@@ -433,7 +433,7 @@ template <int D>
 exec::View<const Real> Solver<D>::young_laplace_values(ParticleView<D> p, NeighborList nl) {
   const exec::View<const Real> kappa = free_surface_curvature(p, nl);
   surface_pressure_.resize(particles_.size());
-  ops::young_laplace_pressure(backend_, p, params_.surface_tension, kappa,
+  ops::young_laplace_pressure(backend_, p, nl, constants_, params_.surface_tension, kappa,
                               surface_pressure_.view());
   refresh(surface_pressure_);
   return surface_pressure_.cview();
