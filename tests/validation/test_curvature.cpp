@@ -20,6 +20,9 @@
 
 #include "curvature_fixtures.hpp"
 #include "mps/kernels/curvature.hpp"
+#include "mps/neighbor/neighbor_search.hpp"
+#include "mps/operators/operators.hpp"
+#include "mps/operators/scheme_constants.hpp"
 
 namespace mps::validation {
 namespace {
@@ -125,6 +128,42 @@ TEST(Curvature, OneLayerBandCarriesItsCurvature) {
     expect_one_layer_curvature<2>(r);
     expect_one_layer_curvature<3>(r);
   }
+}
+
+// The Dirichlet values of fuerstenau2020's PPE: sigma kappa at fluid surface
+// particles; at a wall on the surface (a dry wall) the Wendland-weighted
+// mean of sigma kappa over the fluid surface particles within h, the
+// liquid's pressure where a contact line meets the wall (0 there made the
+// liquid at the contact line press into the wall and along it); 0 at a dry
+// wall out of reach of the liquid, at dummies and inside the fluid.
+TEST(Curvature, WallsAtTheContactLineTakeTheLiquidsPressure) {
+  SolverParams s = curvature_params(2);
+  const SchemeConstants c = make_scheme_constants(s);
+  const Real l0 = s.particle_spacing, sigma = s.surface_tension;
+  std::vector<Vec<2>> x = {{0, 0}, {l0, 0}, {2 * l0, 0}, {0, -l0}, {20 * l0, -l0}, {l0, -l0}};
+  ParticleSet<2> ps = fluid_particles<2>(x);
+  // 0, 1: fluid surface; 2: fluid inside; 3: wall at the contact line;
+  // 4: a wall far from the liquid; 5: a dummy.
+  const std::uint8_t surface[] = {1, 1, 0, 1, 1, 0};
+  for (std::size_t i = 0; i < x.size(); ++i) ps.surface.data()[i] = surface[i];
+  ps.kind.data()[3] = ps.kind.data()[4] = kind_code(Kind::wall);
+  ps.kind.data()[5] = kind_code(Kind::dummy);
+  NeighborSearch<2> nb(exec::Backend::host);
+  nb.update(ps, c.re_max, false);
+  const std::vector<Real> kappa = {100, 200, 300, 0, 0, 0};
+  std::vector<Real> out(x.size(), -1);
+  ops::young_laplace_pressure<2>(exec::Backend::host, ps.view(), nb.list(), c, sigma,
+                                 exec::View<const Real>{kappa.data(), kappa.size()},
+                                 exec::View<Real>{out.data(), out.size()});
+  const Real h = c.re_surface_tension;
+  const Real w0 = kernels::wendland_c2(l0, h),
+             w1 = kernels::wendland_c2(std::sqrt(Real(2)) * l0, h);
+  EXPECT_DOUBLE_EQ(out[0], sigma * 100);
+  EXPECT_DOUBLE_EQ(out[1], sigma * 200);
+  EXPECT_EQ(out[2], 0);
+  EXPECT_NEAR(out[3], sigma * (w0 * 100 + w1 * 200) / (w0 + w1), 1e-12);
+  EXPECT_EQ(out[4], 0);
+  EXPECT_EQ(out[5], 0);
 }
 
 // Brackbill et al.'s wall adhesion: the normal it gives makes the contact
