@@ -207,9 +207,10 @@ MPS_HD inline void tangent_basis(const Vec<D>& n, Vec<D> t[D - 1]) {
 /// all D coordinates is singular where the band is one layer thick (a flat
 /// face in 3D: kappa came out 0 there, also at a contact line) and ill-
 /// conditioned where it nearly is. The fit's level is that of the
-/// neighbours' weighted mean position, a depth delta - n . r_mean below the
-/// surface; kappa / (1 + kappa depth / (d-1)) moves it there (exact for a
-/// circle or a sphere). 0 where the neighbourhood cannot fix a slope.
+/// neighbours' weighted mean position, delta = depth - n . r_mean below the
+/// surface (depth: i's own); kappa / (1 + kappa delta / (d-1)) moves it
+/// there (exact for a circle or a sphere). 0 where the neighbourhood cannot
+/// fix a slope.
 template <int D>
 MPS_HD inline Real surface_curvature(const NormalFitSum<D>& s, Real depth) {
   const Real inv_w = Real(1) / s.weight;
@@ -254,6 +255,8 @@ MPS_HD inline Real surface_curvature(const NormalFitSum<D>& s, Real depth) {
   }
   const Real level_depth = depth - dot(n, r_mean);
   const Real stretch = Real(1) + kappa * level_depth / Real(D - 1);
+  // A level that would not reach the surface (a sliver thinner than the
+  // depth) keeps the fit's own curvature.
   return stretch > Real(0.5) ? kappa / stretch : kappa;
 }
 
