@@ -93,9 +93,10 @@ void log_scheme(spdlog::logger& log, const Case& c, int dim, const SchemeConstan
   if (c.solver.surface_tension_model == SurfaceTensionModel::fuerstenau2020)
     log.info(
         "fuerstenau2020: sigma = {} N/m, colour kernel {} l0 (lattice colour {:.6f}), contact "
-        "angle {} deg by wall adhesion within {} l0 of a wall, {} smoothing pass(es)",
+        "angle {} deg by wall adhesion within {} l0 of a wall (in full within {} l0), {} "
+        "smoothing pass(es)",
         c.solver.surface_tension, c.solver.re_surface_tension, k.colour_c0,
-        c.solver.contact_angle_deg, kernels::kWallAdhesionReach,
+        c.solver.contact_angle_deg, kernels::kWallAdhesionReach, kernels::kWallAdhesionFull,
         c.solver.curvature_smoothing_passes);
   if (c.solver.surface_tension_model == SurfaceTensionModel::fuerstenau2020 &&
       (c.solver.source_term == SourceTerm::standard ||

@@ -8,10 +8,11 @@
 // for fluid, kColourWallWeight for walls and dummies),
 // whose gradient gives the unit normal n = -grad c / |grad c| (outward) at
 // the band particles: where the colour with walls counted as fluid has
-// |grad c| h / c0 > kBandThreshold, c0 the colour of a full lattice. Within
-// kWallAdhesionReach of a wall the normal is that of the static contact
-// angle instead, the wall adhesion of Brackbill, Kothe & Zemach (1992,
-// J. Comput. Phys. 100:335): n = -n_w cos(theta) + t_w sin(theta). At a
+// |grad c| h / c0 > kBandThreshold, c0 the colour of a full lattice. Next
+// to a wall the normal is that of the static contact angle instead (blended
+// with the colour's over a spacing further in: wall_adhesion_weight), the
+// wall adhesion of Brackbill, Kothe & Zemach (1992, J. Comput. Phys.
+// 100:335): n = -n_w cos(theta) + t_w sin(theta). At a
 // surface particle i the normals of i and its band neighbours are fitted by
 // weighted linear least squares along the surface (Wendland weights): in
 // the plane normal to their mean normal, with orthonormal tangents t_a,
@@ -50,11 +51,28 @@ inline constexpr Real kBandThreshold = Real(0.3);
 /// (docs/validation.md, contact angle).
 inline constexpr Real kColourWallWeight = Real(0.5);
 
-/// Band particles with a wall or dummy particle closer than this (in l0)
-/// take the wall-adhesion normal: the two layers of fluid next to a wall
-/// (at 1 and 2 l0 from its first layer on a lattice). One layer gave 84
-/// degrees for an input of 60, three layers 85 for 90 (docs/validation.md).
+/// The wall adhesion's reach (in l0, from the nearest wall or dummy
+/// particle): band particles closer than kWallAdhesionFull take the
+/// adhesion normal, those between it and kWallAdhesionReach a blend of it
+/// and the colour's normal whose weight falls linearly to 0 at the reach.
+/// On a lattice: the first fluid layer (1 l0 from the wall's first layer)
+/// takes the wall's angle, the second (2 l0) half of it. The prescribed
+/// normal is the boundary condition at the wall, and the blend relaxes it
+/// over a spacing into the fluid. Both layers in full made a skirt of two
+/// layers that spread along the floor of the 3D sessile drops (at 120
+/// degrees out to 12-13 mm around a drop of 7.5 mm); the first alone gave
+/// 72 degrees for an input of 60 in 2D (docs/validation.md, contact angle).
+inline constexpr Real kWallAdhesionFull = Real(1.5);
 inline constexpr Real kWallAdhesionReach = Real(2.5);
+
+/// The weight of the adhesion normal at a particle whose nearest wall or
+/// dummy particle is at distance sqrt(nearest2) (l0: the spacing).
+MPS_HD inline Real wall_adhesion_weight(Real nearest2, Real l0) {
+  const Real full = kWallAdhesionFull * l0, reach = kWallAdhesionReach * l0;
+  if (!(nearest2 < reach * reach)) return Real(0);
+  if (nearest2 <= full * full) return Real(1);
+  return (reach - std::sqrt(nearest2)) / (reach - full);
+}
 
 /// The wall adhesion leaves a colour normal within 10 degrees of the wall's
 /// alone (this is sin 10 deg, the smallest tangential part it acts on): such
@@ -88,18 +106,17 @@ MPS_HD inline Vec<D> wall_adhesion_normal(const Vec<D>& n, const Vec<D>& towards
 /// it decides which particles are at the free surface (the band), so that
 /// a wall does not make every particle along it a band particle with a
 /// normal into it; and, for the wall adhesion, the direction towards the
-/// walls (sum of r_ij / |r_ij| over wall and dummy neighbours) and whether
-/// one is closer than sqrt(reach2).
+/// walls (sum of r_ij / |r_ij| over wall and dummy neighbours) and the
+/// squared distance to the nearest of them.
 template <int D>
 struct ColourSum {
   Real h;
   exec::View<const std::uint8_t> kind;
-  Real reach2;
   Real colour = 0;
   Vec<D> gradient = Vec<D>::zero();
   Vec<D> gradient_walls_as_fluid = Vec<D>::zero();
   Vec<D> towards_wall = Vec<D>::zero();
-  bool wall_within_reach = false;
+  Real nearest_wall2 = Real(1e30);
   MPS_HD void operator()(Index j, const Vec<D>& rij, Real r2) {
     const Real r = std::sqrt(r2);
     const bool fluid = kind[static_cast<std::size_t>(j)] == kind_code(Kind::fluid);
@@ -110,7 +127,7 @@ struct ColourSum {
     gradient_walls_as_fluid += slope;
     if (!fluid) {
       towards_wall += rij * (Real(1) / r);
-      if (r2 < reach2) wall_within_reach = true;
+      if (r2 < nearest_wall2) nearest_wall2 = r2;
     }
   }
 };
@@ -131,18 +148,24 @@ MPS_HD inline bool inside_half_level(const ColourSum<D>& s, Real c0) {
 }
 
 /// cos_theta, sin_theta: of the static contact angle, for the particles
-/// with a wall within reach.
+/// within reach of a wall (wall_adhesion_weight; l0 the spacing).
 template <int D>
 MPS_HD inline BandNormal<D> band_normal(const ColourSum<D>& s, Real c0, Real cos_theta,
-                                        Real sin_theta) {
+                                        Real sin_theta, Real l0) {
   BandNormal<D> out;
   if (!(norm(s.gradient_walls_as_fluid) * s.h > kBandThreshold * c0)) return out;
   const Real g = norm(s.gradient);
   if (!(g > Real(0))) return out;
   out.normal = s.gradient * (Real(-1) / g);
   out.depth = (s.colour + Real(1) - Real(0.5) * c0) / g;
-  if (s.wall_within_reach)
-    out.normal = wall_adhesion_normal(out.normal, s.towards_wall, cos_theta, sin_theta);
+  const Real a = wall_adhesion_weight(s.nearest_wall2, l0);
+  if (a > Real(0)) {
+    const Vec<D> wall = wall_adhesion_normal(out.normal, s.towards_wall, cos_theta, sin_theta);
+    const Vec<D> blend = wall * a + out.normal * (Real(1) - a);
+    const Real len = norm(blend);
+    // Opposite normals (a blend of nearly zero length) take the wall's.
+    out.normal = len > Real(1e-6) ? blend * (Real(1) / len) : wall;
+  }
   return out;
 }
 

@@ -11,16 +11,15 @@ void surface_normals(exec::Backend b, ParticleView<D> p, NeighborList nl, const 
   const Real h = c.re_surface_tension;
   const Real h2 = h * h;
   const Real c0 = c.colour_c0;
-  const Real reach2 = (kernels::kWallAdhesionReach * c.l0) * (kernels::kWallAdhesionReach * c.l0);
   const Real cos_theta = c.contact_cos, sin_theta = c.contact_sin;
   exec::parallel_for(
       b, "curvature_normal", p.n, MPS_LAMBDA(std::size_t i) {
         kernels::BandNormal<D> band;
         bool inside = false;
         if (p.is_fluid(i)) {
-          kernels::ColourSum<D> sum{h, p.kind, reach2};
+          kernels::ColourSum<D> sum{h, p.kind};
           for_each_neighbor(p, nl, i, h2, AnyNeighbor{}, sum);
-          band = kernels::band_normal(sum, c0, cos_theta, sin_theta);
+          band = kernels::band_normal(sum, c0, cos_theta, sin_theta, c.l0);
           inside = kernels::inside_half_level(sum, c0);
         }
         normal[i] = band.normal;
