@@ -205,5 +205,24 @@ TEST(Curvature, WallAdhesionNormalMakesTheContactAngle) {
       0);
 }
 
+// The adhesion's weight: the wall's angle in full on the first fluid layer
+// (1 l0 from the wall's first layer on a lattice), half of it on the second
+// (2 l0), none from 2.5 l0 on, linear in the distance in between so that a
+// particle moving off the wall sees its normal turn without a jump.
+TEST(Curvature, WallAdhesionFadesOverASpacing) {
+  const Real l0 = 1e-3;
+  auto weight = [&](double d) {
+    return kernels::wall_adhesion_weight(Real(d * d) * l0 * l0, l0);
+  };
+  EXPECT_EQ(weight(0.5), 1);
+  EXPECT_EQ(weight(1.0), 1);
+  EXPECT_NEAR(weight(1.5), 1, 1e-12);
+  EXPECT_NEAR(weight(2.0), 0.5, 1e-12);
+  EXPECT_NEAR(weight(2.25), 0.25, 1e-12);
+  EXPECT_EQ(weight(2.5), 0);
+  EXPECT_EQ(weight(4.0), 0);
+  for (double d = 1.5; d < 2.5; d += 0.1) EXPECT_GE(weight(d), weight(d + 0.1)) << d;
+}
+
 }  // namespace
 }  // namespace mps::validation
