@@ -88,7 +88,8 @@ void young_laplace_pressure(exec::Backend b, ParticleView<D> p, NeighborList nl,
           // A wall at the contact line bounds the liquid, whose pressure
           // there is sigma kappa. With 0 instead, 211 particles of the 3D
           // sessile drop at 120 degrees had left its base by 1.6 s, against
-          // 60 with this (docs/validation.md, contact angle).
+          // 60 with this (both with the curvature fitted in d coordinates;
+          // docs/validation.md, contact angle).
           kernels::SurfaceAverageSum sum{h, kappa, surface};
           for_each_neighbor(p, nl, i, h2, FluidNeighbor{}, sum);
           if (sum.weight > Real(0)) value = sigma * sum.sum / sum.weight;
