@@ -21,6 +21,7 @@
 #include "../support/backends.hpp"
 #include "kernel_launches.hpp"
 #include "mps/kernels/collision.hpp"
+#include "mps/kernels/curvature.hpp"
 #include "mps/kernels/divergence.hpp"
 #include "mps/kernels/explicit_pair_forces.hpp"
 #include "mps/kernels/free_surface.hpp"
@@ -959,6 +960,59 @@ void expect_lane_loop_matches_per_pair_loop() {
 TEST(NeighborLoop, LaneLoopMatchesPerPairLoopToRoundOff) {
   expect_lane_loop_matches_per_pair_loop<2>();
   expect_lane_loop_matches_per_pair_loop<3>();
+}
+
+// fuerstenau2020's colour (kernels/curvature.hpp, ColourSum) in lanes against
+// its per-pair operator in list order, on its own radius of 3.2 l0, with a
+// third of the particles walls (weight 1/2, the direction towards the walls
+// and the nearest of them).
+template <int D>
+void expect_colour_lanes_match_per_pair_loop() {
+  const Real l0 = 0.01, h = Real(3.2) * l0, h2 = h * h;
+  ParticleSet<D> p = lattice_particles<D>(D == 2 ? 8 : 5, l0, 0.2, 13);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (i % 3 == 1) p.kind.data()[i] = kind_code(Kind::wall);
+  NeighborSearch<D> nb(exec::Backend::host);
+  nb.update(p, h, true);
+  const ParticleView<D> v = p.view();
+  const NeighborList nl = nb.list();
+  int walls_seen = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    kernels::ColourSum<D> lanes{h, p.kind.cview()};
+    for_each_neighbor(v, nl, i, h2, AnyNeighbor{}, lanes);
+    kernels::ColourSum<D> pairs{h, p.kind.cview()};
+    RoundOffSum colour, gradient[D], walls_as_fluid[D], towards_wall[D];
+    for (Offset k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
+      const Index j = nl.index[static_cast<std::size_t>(k)];
+      const Vec<D> rij = v.pos[static_cast<std::size_t>(j)] - v.pos[i];
+      const Real r2 = norm2(rij);
+      if (!kernels::within(r2, h2)) continue;
+      kernels::ColourSum<D> one{h, p.kind.cview()};
+      one(j, rij, r2);
+      pairs(j, rij, r2);
+      colour.add(one.colour);
+      for (int d = 0; d < D; ++d) {
+        gradient[d].add(one.gradient[d]);
+        walls_as_fluid[d].add(one.gradient_walls_as_fluid[d]);
+        towards_wall[d].add(one.towards_wall[d]);
+      }
+    }
+    EXPECT_WITHIN_ROUND_OFF(lanes.colour, colour, "colour", i);
+    for (int d = 0; d < D; ++d) {
+      EXPECT_WITHIN_ROUND_OFF(lanes.gradient[d], gradient[d], "colour gradient", i);
+      EXPECT_WITHIN_ROUND_OFF(lanes.gradient_walls_as_fluid[d], walls_as_fluid[d],
+                              "gradient with walls as fluid", i);
+      EXPECT_WITHIN_ROUND_OFF(lanes.towards_wall[d], towards_wall[d], "direction to the walls", i);
+    }
+    EXPECT_EQ(lanes.nearest_wall2, pairs.nearest_wall2) << "particle " << i;
+    if (pairs.nearest_wall2 < h2) ++walls_seen;
+  }
+  EXPECT_EQ(walls_seen, static_cast<int>(p.size()));
+}
+
+TEST(NeighborLoop, ColourLanesMatchPerPairLoopToRoundOff) {
+  expect_colour_lanes_match_per_pair_loop<2>();
+  expect_colour_lanes_match_per_pair_loop<3>();
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, KernelsOnBackend, test::all_backends(), test::backend_name);

@@ -33,6 +33,7 @@
 #include <cmath>
 
 #include "mps/core/particle_set.hpp"
+#include "mps/kernels/pair_lanes.hpp"
 #include "mps/kernels/small_matrix.hpp"
 #include "mps/kernels/wendland_c2.hpp"
 
@@ -130,6 +131,57 @@ struct ColourSum {
       if (r2 < nearest_wall2) nearest_wall2 = r2;
     }
   }
+#if !defined(__CUDA_ARCH__)
+  /// The host's lane loop (neighbor_loop.hpp, SumsInLanes): the same sums,
+  /// eight pairs at a time. The pass visits every fluid particle on the
+  /// colour's radius, the largest of the step (19 % of a 3D crown's wall
+  /// time per pair; docs/performance.md, "The colour in lanes").
+  struct Lanes {
+    RealLanes colour;
+    RealLanes gradient[D];
+    RealLanes walls_as_fluid[D];
+    RealLanes towards_wall[D];
+    RealLanes nearest_wall2;
+  };
+  void start_lanes(Lanes& s) const {
+    s.nearest_wall2 = lanes_of(nearest_wall2);
+  }
+  void add_block(Lanes& s, const PairLanes<D>& b) const {
+    const RealLanes zero = lanes_of(0), one = lanes_of(1);
+    const RealLanes r = make_lanes([&](int t) { return std::sqrt(b.r2[t]); });
+    // Visited lanes lie within h (the loop's radius is h): Wendland C2 without
+    // its cut-off test, zeroed in the lanes not visited.
+    const RealLanes q = r * (Real(1) / h);
+    const RealLanes a = one - q;
+    const RealLanes a2 = a * a;
+    const RealLanes w = b.visit ? a2 * a2 * (one + q * Real(4)) : zero;
+    const RealLanes slope = b.visit ? a2 * a * (Real(20) / (h * h)) : zero;
+    const LaneMask fluid = make_lanes<LaneMask>([&](int t) {
+      return kind[static_cast<std::size_t>(b.j[t])] == kind_code(Kind::fluid) ? -1 : 0;
+    });
+    const LaneMask wall = b.visit & ~fluid;
+    const RealLanes m = fluid ? one : lanes_of(kColourWallWeight);
+    const RealLanes inv_r = wall ? one / r : zero;
+    s.colour += m * w;
+    for (int d = 0; d < D; ++d) {
+      const RealLanes g = b.d[d] * slope;
+      s.gradient[d] += g * m;
+      s.walls_as_fluid[d] += g;
+      s.towards_wall[d] += b.d[d] * inv_r;
+    }
+    s.nearest_wall2 = wall & (b.r2 < s.nearest_wall2) ? b.r2 : s.nearest_wall2;
+  }
+  void merge(const Lanes& s) {
+    colour += lane_sum(s.colour);
+    for (int d = 0; d < D; ++d) {
+      gradient[d] += lane_sum(s.gradient[d]);
+      gradient_walls_as_fluid[d] += lane_sum(s.walls_as_fluid[d]);
+      towards_wall[d] += lane_sum(s.towards_wall[d]);
+    }
+    for (int t = 0; t < kPairBlock; ++t)
+      if (s.nearest_wall2[t] < nearest_wall2) nearest_wall2 = s.nearest_wall2[t];
+  }
+#endif
 };
 
 /// The band normal and depth of a particle from its ColourSum: normal zero
