@@ -133,9 +133,9 @@ struct ColourSum {
   }
 #if !defined(__CUDA_ARCH__)
   /// The host's lane loop (neighbor_loop.hpp, SumsInLanes): the same sums,
-  /// eight pairs at a time. The pass visits every fluid particle on the
-  /// colour's radius, the largest of the step (19 % of a 3D crown's wall
-  /// time per pair; docs/performance.md, "The colour in lanes").
+  /// eight pairs at a time. Visited per pair, this pass (every fluid
+  /// particle, on the colour's radius) took 19 % of a 3D crown's wall time
+  /// (docs/performance.md, "The colour in lanes").
   struct Lanes {
     RealLanes colour;
     RealLanes gradient[D];
