@@ -149,13 +149,10 @@ struct ColourSum {
   void add_block(Lanes& s, const PairLanes<D>& b) const {
     const RealLanes zero = lanes_of(0), one = lanes_of(1);
     const RealLanes r = make_lanes([&](int t) { return std::sqrt(b.r2[t]); });
-    // Visited lanes lie within h (the loop's radius is h): Wendland C2 without
-    // its cut-off test, zeroed in the lanes not visited.
-    const RealLanes q = r * (Real(1) / h);
-    const RealLanes a = one - q;
-    const RealLanes a2 = a * a;
-    const RealLanes w = b.visit ? a2 * a2 * (one + q * Real(4)) : zero;
-    const RealLanes slope = b.visit ? a2 * a * (Real(20) / (h * h)) : zero;
+    // Visited lanes lie within h (the loop's radius is h): the kernel
+    // without its cut-off test, zeroed in the lanes not visited.
+    const RealLanes w = b.visit ? wendland_c2_inside(r, h) : zero;
+    const RealLanes slope = b.visit ? wendland_c2_minus_slope_over_r_inside(r, h) : zero;
     const LaneMask fluid = make_lanes<LaneMask>([&](int t) {
       return kind[static_cast<std::size_t>(b.j[t])] == kind_code(Kind::fluid) ? -1 : 0;
     });

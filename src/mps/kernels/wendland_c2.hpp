@@ -11,20 +11,33 @@
 
 namespace mps::kernels {
 
-/// Wendland C2 without its normalisation, W(q) = (1 - q)^4 (1 + 4 q), q = r/h.
-MPS_HD inline Real wendland_c2(Real r, Real h) {
-  const Real q = r / h;
-  if (q >= Real(1)) return Real(0);
-  const Real a = Real(1) - q;
-  return a * a * a * a * (Real(1) + Real(4) * q);
+/// Wendland C2 without its normalisation, W(q) = (1 - q)^4 (1 + 4 q), q = r/h,
+/// for a pair the caller knows to be inside r < h. Templated on the number
+/// type so that the kernels (Real) and the host's lanes (kernels::RealLanes)
+/// form the same IEEE terms from this one definition.
+template <class T>
+MPS_HD inline T wendland_c2_inside(T r, Real h) {
+  const T q = r / h;
+  const T a = 1 - q;
+  return a * a * a * a * (1 + Real(4) * q);
 }
 
-/// -W'(r) / r = 20 (1 - q)^3 / h^2 (finite at r -> 0).
-MPS_HD inline Real wendland_c2_minus_slope_over_r(Real r, Real h) {
-  const Real q = r / h;
-  if (q >= Real(1)) return Real(0);
-  const Real a = Real(1) - q;
+/// -W'(r) / r = 20 (1 - q)^3 / h^2 (finite at r -> 0), inside r < h.
+template <class T>
+MPS_HD inline T wendland_c2_minus_slope_over_r_inside(T r, Real h) {
+  const T q = r / h;
+  const T a = 1 - q;
   return Real(20) * a * a * a / (h * h);
+}
+
+/// W, zero from r = h on.
+MPS_HD inline Real wendland_c2(Real r, Real h) {
+  return r / h >= Real(1) ? Real(0) : wendland_c2_inside(r, h);
+}
+
+/// -W'(r) / r, zero from r = h on.
+MPS_HD inline Real wendland_c2_minus_slope_over_r(Real r, Real h) {
+  return r / h >= Real(1) ? Real(0) : wendland_c2_minus_slope_over_r_inside(r, h);
 }
 
 /// The colour of a particle in a full lattice of spacing 1, itself included
