@@ -32,6 +32,7 @@
 #include "mps/kernels/lattice.hpp"
 #include "mps/kernels/pnd.hpp"
 #include "mps/kernels/pnd_rate.hpp"
+#include "mps/kernels/small_matrix.hpp"
 #include "mps/kernels/source_term.hpp"
 #include "mps/kernels/surface_tension_kondo2007.hpp"
 #include "mps/kernels/weight.hpp"
@@ -964,8 +965,7 @@ TEST(NeighborLoop, LaneLoopMatchesPerPairLoopToRoundOff) {
 
 // fuerstenau2020's colour (kernels/curvature.hpp, ColourSum) in lanes against
 // its per-pair operator in list order, on its own radius of 3.2 l0, with a
-// third of the particles walls (weight 1/2, the direction towards the walls
-// and the nearest of them).
+// third of the particles walls (weight 1/2).
 template <int D>
 void expect_colour_lanes_match_per_pair_loop() {
   const Real l0 = 0.01, h = Real(3.2) * l0, h2 = h * h;
@@ -981,7 +981,8 @@ void expect_colour_lanes_match_per_pair_loop() {
     kernels::ColourSum<D> lanes{h, p.kind.cview()};
     for_each_neighbor(v, nl, i, h2, AnyNeighbor{}, lanes);
     kernels::ColourSum<D> pairs{h, p.kind.cview()};
-    RoundOffSum colour, gradient[D], walls_as_fluid[D], towards_wall[D];
+    RoundOffSum colour, gradient[D], walls_as_fluid[D];
+    bool wall_seen = false;
     for (Offset k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
       const Index j = nl.index[static_cast<std::size_t>(k)];
       const Vec<D> rij = v.pos[static_cast<std::size_t>(j)] - v.pos[i];
@@ -990,11 +991,11 @@ void expect_colour_lanes_match_per_pair_loop() {
       kernels::ColourSum<D> one{h, p.kind.cview()};
       one(j, rij, r2);
       pairs(j, rij, r2);
+      wall_seen = wall_seen || p.kind.data()[static_cast<std::size_t>(j)] == kind_code(Kind::wall);
       colour.add(one.colour);
       for (int d = 0; d < D; ++d) {
         gradient[d].add(one.gradient[d]);
         walls_as_fluid[d].add(one.gradient_walls_as_fluid[d]);
-        towards_wall[d].add(one.towards_wall[d]);
       }
     }
     EXPECT_WITHIN_ROUND_OFF(lanes.colour, colour, "colour", i);
@@ -1002,10 +1003,8 @@ void expect_colour_lanes_match_per_pair_loop() {
       EXPECT_WITHIN_ROUND_OFF(lanes.gradient[d], gradient[d], "colour gradient", i);
       EXPECT_WITHIN_ROUND_OFF(lanes.gradient_walls_as_fluid[d], walls_as_fluid[d],
                               "gradient with walls as fluid", i);
-      EXPECT_WITHIN_ROUND_OFF(lanes.towards_wall[d], towards_wall[d], "direction to the walls", i);
     }
-    EXPECT_EQ(lanes.nearest_wall2, pairs.nearest_wall2) << "particle " << i;
-    if (pairs.nearest_wall2 < h2) ++walls_seen;
+    if (wall_seen) ++walls_seen;
   }
   EXPECT_EQ(walls_seen, static_cast<int>(p.size()));
 }
@@ -1013,6 +1012,29 @@ void expect_colour_lanes_match_per_pair_loop() {
 TEST(NeighborLoop, ColourLanesMatchPerPairLoopToRoundOff) {
   expect_colour_lanes_match_per_pair_loop<2>();
   expect_colour_lanes_match_per_pair_loop<3>();
+}
+
+// The fixed-size Cholesky solve of the colour fit (kernels/small_matrix.hpp):
+// a Hilbert-like SPD system of 9 unknowns (3D) against its known solution,
+// to its condition number times epsilon; a rank-deficient one refused.
+TEST(SmallMatrix, CholeskySolvesAndRefusesASingularSystem) {
+  constexpr int N = 9;
+  Real a[N][N], b[N], x_true[N];
+  for (int k = 0; k < N; ++k) x_true[k] = Real(1) + Real(k) / 3;
+  for (int r = 0; r < N; ++r)
+    for (int c = 0; c < N; ++c) a[r][c] = Real(1) / Real(r + c + 1) + (r == c ? Real(0.1) : 0);
+  for (int r = 0; r < N; ++r) {
+    b[r] = 0;
+    for (int c = 0; c < N; ++c) b[r] += a[r][c] * x_true[c];
+  }
+  ASSERT_TRUE(kernels::cholesky_solve<N>(a, b, Real(1e-3)));
+  for (int k = 0; k < N; ++k) EXPECT_NEAR(b[k], x_true[k], 1e-12) << "unknown " << k;
+  Real s[N][N], rhs[N];
+  for (int r = 0; r < N; ++r) {  // rank 1: the outer product of (1, 2, ..., N)
+    rhs[r] = 1;
+    for (int c = 0; c < N; ++c) s[r][c] = Real((r + 1) * (c + 1));
+  }
+  EXPECT_FALSE(kernels::cholesky_solve<N>(s, rhs, Real(1e-8)));
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, KernelsOnBackend, test::all_backends(), test::backend_name);

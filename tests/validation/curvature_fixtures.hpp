@@ -16,6 +16,7 @@ namespace mps::validation {
 struct CurvatureStats {
   std::size_t surface = 0;
   double median = 0;  ///< of kappa R / (d - 1)
+  double mean = 0;    ///< of kappa R / (d - 1)
   double iqr = 0;     ///< interquartile range of kappa R / (d - 1)
 };
 
@@ -112,6 +113,7 @@ CurvatureStats stats_of(std::vector<double> k, double r) {
   CurvatureStats out;
   out.surface = k.size();
   out.median = quantile(k, 0.5);
+  for (double v : k) out.mean += v / double(k.size());
   out.iqr = quantile(k, 0.75) - quantile(k, 0.25);
   return out;
 }
@@ -145,13 +147,17 @@ CurvatureStats drop_curvature(double r_over_l0, double jitter, double re_st = 0)
   const CurvatureStats out = stats_of<D>(surface_kappa(ps, s), volume_radius(D, ps.size(), d.l0));
   std::printf(
       "%dD lattice R = %.0f l0, jitter %.2f l0, kernel %.2f l0: %zu surface particles, "
-      "kappa R/(d-1) median %.4f, IQR %.4f\n",
-      D, r_over_l0, jitter, double(s.re_surface_tension), out.surface, out.median, out.iqr);
+      "kappa R/(d-1) median %.4f, IQR %.4f, mean %.4f\n",
+      D, r_over_l0, jitter, double(s.re_surface_tension), out.surface, out.median, out.iqr,
+      out.mean);
   return out;
 }
 
-/// A free block of fluid (builder lattice, 40 x 12 l0, or 24 x 24 x 12 l0):
-/// the top face away from the edges is flat; the corners are bounded.
+/// A free block of fluid (builder lattice, 56 x 12 l0, or 40 x 40 x 12 l0):
+/// the top face away from the edges is flat; the corners are bounded. "Away"
+/// is more than the estimator's reach, 4 kernels (13 l0): the colour's fit
+/// samples the colour a kernel out, the normals' fit reads those normals a
+/// kernel further, and the smoothing pass one more.
 struct BlockCurvature {
   double flat_median = 0, flat_max = 0, elsewhere_max = 0;  ///< kappa l0
 };
@@ -162,7 +168,7 @@ BlockCurvature block_curvature(double jitter) {
   const Real l0 = s.particle_spacing;
   Geometry g;
   FluidBox b;
-  const double half = (D == 2 ? 20 : 12) * l0, height = 12 * l0;
+  const double half = (D == 2 ? 28 : 20) * l0, height = 12 * l0;
   b.min = {Real(-half), 0, Real(-half)};
   b.max = {Real(half), Real(height), Real(half)};
   if (D == 2) b.min[2] = b.max[2] = 0;
@@ -175,7 +181,7 @@ BlockCurvature block_curvature(double jitter) {
   std::vector<double> flat;
   for (std::size_t i = 0; i < k.size(); ++i) {
     bool inner = x[i][1] > height - 2 * l0;
-    for (int d = 0; d < D; d += 2) inner = inner && std::fabs(x[i][d]) < half - 7 * l0;
+    for (int d = 0; d < D; d += 2) inner = inner && std::fabs(x[i][d]) < half - 13 * l0;
     if (inner) {
       flat.push_back(k[i] * l0);
       flat_max = std::max(flat_max, std::fabs(k[i] * l0));

@@ -3,16 +3,17 @@
 // whose outer layer lies on the circle or sphere (concentric rings and
 // shells), the median over surface particles of kappa R / (d - 1) within
 // 5 % of 1 at R = 10, 20, 40 l0 (2D) and 10, 20 l0 (3D), its error falling
-// with resolution; on the flat top of a block, more than two kernel radii
-// (7 l0) from its edges, |kappa| l0 below 1e-6 on the lattice (the normals
-// there are all vertical: zero but for round-off through the fit; 7e-9
-// measured) and its median below 1e-2 jittered by
+// with resolution; on the flat top of a block, more than the estimator's
+// reach (four kernel radii, 13 l0) from its edges, |kappa| l0 below 1e-6 on
+// the lattice (the normals there are all vertical: zero but for round-off
+// through the fit; 1.3e-16 measured) and its median below 1e-2 jittered by
 // 0.05 l0 (the jitter's slope noise, 0.05 l0 over a kernel of 3.2 l0,
 // divided by that length);
 // at the edges and corners |kappa| l0 at most 1.5 (a curvature radius of
 // no less than two thirds of a spacing: bounded, where the true one is
-// infinite). The gates that fail (jittered and builder's lattices):
-// test_curvature_gates.cpp. Numbers: docs/validation.md, "Curvature".
+// infinite). The gates with jittered and builder's lattices, on a kernel
+// that grows with the resolution: test_curvature_gates.cpp. Numbers:
+// docs/validation.md, "Curvature".
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -121,6 +122,75 @@ void expect_one_layer_curvature(double r_over_h) {
   const double kappa = kernels::surface_curvature(sum, Real(0));
   EXPECT_NEAR(kappa * radius, 1.0, 0.5 / (r_over_h * r_over_h))
       << D << "D, R = " << r_over_h << " h";
+}
+
+// The normal of a surface particle moved along a flat surface by delta: the
+// surface stays flat at the kernel's scale, and only the colour's particle-
+// scale dipole (the particle against the hole it left) tilts the normal. The
+// kernel gradient at the particle reads that dipole where its slope is
+// steepest, -W''(0) delta (measured: 0.70 delta / l0 rad in 2D, 0.32 in 3D,
+// at h = 3.2 l0), and this tilt biased the curvature of jittered circles low
+// (docs/validation.md, "Curvature"); the quadratic fit of the colour sampled
+// at the neighbours spreads it over the kernel: less than half of it (0.40
+// and 0.31 of it measured), at both moves.
+template <int D>
+std::pair<double, double> tilts_of_a_moved_particle(double delta_over_l0) {
+  const Real l0 = Real(1e-3), h = Real(3.2) * l0, h2 = h * h;
+  std::vector<Vec<D>> x;
+  const int half = 10, layers = 8;
+  for (int a = -half; a <= half; ++a)
+    for (int b = (D == 3 ? -half : 0); b <= (D == 3 ? half : 0); ++b)
+      for (int y = 0; y < layers; ++y) {
+        Vec<D> v = Vec<D>::zero();
+        v[0] = a * l0;
+        v[1] = -y * l0;
+        if (D == 3) v[2] = b * l0;
+        x.push_back(v);
+      }
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (norm2(x[i]) == Real(0)) moved = i;
+  x[moved][0] += static_cast<Real>(delta_over_l0) * l0;
+  std::vector<std::uint8_t> kind(x.size(), kind_code(Kind::fluid));
+  const exec::View<const std::uint8_t> kinds{kind.data(), kind.size()};
+  auto over_neighbours = [&](std::size_t i, auto& sum) {
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      const Vec<D> rij = x[j] - x[i];
+      const Real r2 = norm2(rij);
+      if (j != i && r2 < h2) sum(static_cast<Index>(j), rij, r2);
+    }
+  };
+  std::vector<Real> colour(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    kernels::ColourSum<D> sum{h, kinds};
+    over_neighbours(i, sum);
+    colour[i] = kernels::sampled_colour(sum.colour, true);
+  }
+  kernels::ColourSum<D> own{h, kinds};
+  over_neighbours(moved, own);
+  const Real c0 = static_cast<Real>(kernels::wendland_c2_lattice_sum(D, 3.2));
+  const kernels::BandNormal<D> band = kernels::band_normal(own, c0);
+  kernels::ColourFitSum<D> fit{h, exec::View<const Real>{colour.data(), colour.size()}, kinds,
+                               colour[moved]};
+  over_neighbours(moved, fit);
+  const Vec<D> fitted = kernels::fitted_normal(fit, band.normal, Real(0), Real(1), l0);
+  return {std::asin(std::fabs(band.normal[0])), std::asin(std::fabs(fitted[0]))};
+}
+
+TEST(Curvature, FittedNormalTiltsLessThanHalfAsMuchAsTheKernels) {
+  for (int dim : {2, 3}) {
+    const auto [kernel_1, fit_1] =
+        dim == 2 ? tilts_of_a_moved_particle<2>(0.1) : tilts_of_a_moved_particle<3>(0.1);
+    const auto [kernel_2, fit_2] =
+        dim == 2 ? tilts_of_a_moved_particle<2>(0.05) : tilts_of_a_moved_particle<3>(0.05);
+    std::printf(
+        "%dD, moved by 0.1 / 0.05 l0: kernel normal tilted by %.4f / %.4f rad, fitted %.2e / "
+        "%.2e rad\n",
+        dim, kernel_1, kernel_2, fit_1, fit_2);
+    EXPECT_GT(kernel_2, 0.1 * 0.05) << dim << "D: the dipole must tilt the kernel's normal";
+    EXPECT_LT(fit_1, 0.5 * kernel_1) << dim << "D, moved by 0.1 l0";
+    EXPECT_LT(fit_2, 0.5 * kernel_2) << dim << "D, moved by 0.05 l0";
+  }
 }
 
 TEST(Curvature, OneLayerBandCarriesItsCurvature) {

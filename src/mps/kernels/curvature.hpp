@@ -8,7 +8,12 @@
 // for fluid, kColourWallWeight for walls and dummies),
 // whose gradient gives the unit normal n = -grad c / |grad c| (outward) at
 // the band particles: where the colour with walls counted as fluid has
-// |grad c| h / c0 > kBandThreshold, c0 the colour of a full lattice. Next
+// |grad c| h / c0 > kBandThreshold, c0 the colour of a full lattice. The
+// normal's direction is that of a quadratic least-squares fit of c sampled
+// at the neighbours (ColourFitSum), not of the kernel's gradient at the
+// particle: the kernel's gradient tilts each normal against the particle's
+// own displacement from the hole its neighbours leave (by -W''(0) e), and the
+// curvature's fit then reads that tilt against the same positions. Next
 // to a wall the normal is that of the static contact angle instead (blended
 // with the colour's over a spacing further in: wall_adhesion_weight), the
 // wall adhesion of Brackbill, Kothe & Zemach (1992, J. Comput. Phys.
@@ -106,9 +111,7 @@ MPS_HD inline Vec<D> wall_adhesion_normal(const Vec<D>& n, const Vec<D>& towards
 /// with walls weighing 1 (walls as fluid), which is zero along a wetted wall:
 /// it decides which particles are at the free surface (the band), so that
 /// a wall does not make every particle along it a band particle with a
-/// normal into it; and, for the wall adhesion, the direction towards the
-/// walls (sum of r_ij / |r_ij| over wall and dummy neighbours) and the
-/// squared distance to the nearest of them.
+/// normal into it.
 template <int D>
 struct ColourSum {
   Real h;
@@ -116,8 +119,6 @@ struct ColourSum {
   Real colour = 0;
   Vec<D> gradient = Vec<D>::zero();
   Vec<D> gradient_walls_as_fluid = Vec<D>::zero();
-  Vec<D> towards_wall = Vec<D>::zero();
-  Real nearest_wall2 = Real(1e30);
   MPS_HD void operator()(Index j, const Vec<D>& rij, Real r2) {
     const Real r = std::sqrt(r2);
     const bool fluid = kind[static_cast<std::size_t>(j)] == kind_code(Kind::fluid);
@@ -126,10 +127,6 @@ struct ColourSum {
     colour += m * wendland_c2(r, h);
     gradient += slope * m;
     gradient_walls_as_fluid += slope;
-    if (!fluid) {
-      towards_wall += rij * (Real(1) / r);
-      if (r2 < nearest_wall2) nearest_wall2 = r2;
-    }
   }
 #if !defined(__CUDA_ARCH__)
   /// The host's lane loop (neighbor_loop.hpp, SumsInLanes): the same sums,
@@ -140,12 +137,8 @@ struct ColourSum {
     RealLanes colour;
     RealLanes gradient[D];
     RealLanes walls_as_fluid[D];
-    RealLanes towards_wall[D];
-    RealLanes nearest_wall2;
   };
-  void start_lanes(Lanes& s) const {
-    s.nearest_wall2 = lanes_of(nearest_wall2);
-  }
+  void start_lanes(Lanes&) const {}
   void add_block(Lanes& s, const PairLanes<D>& b) const {
     const RealLanes zero = lanes_of(0), one = lanes_of(1);
     const RealLanes r = make_lanes([&](int t) { return std::sqrt(b.r2[t]); });
@@ -156,30 +149,29 @@ struct ColourSum {
     const LaneMask fluid = make_lanes<LaneMask>([&](int t) {
       return kind[static_cast<std::size_t>(b.j[t])] == kind_code(Kind::fluid) ? -1 : 0;
     });
-    const LaneMask wall = b.visit & ~fluid;
     const RealLanes m = fluid ? one : lanes_of(kColourWallWeight);
-    const RealLanes inv_r = wall ? one / r : zero;
     s.colour += m * w;
     for (int d = 0; d < D; ++d) {
       const RealLanes g = b.d[d] * slope;
       s.gradient[d] += g * m;
       s.walls_as_fluid[d] += g;
-      s.towards_wall[d] += b.d[d] * inv_r;
     }
-    s.nearest_wall2 = wall & (b.r2 < s.nearest_wall2) ? b.r2 : s.nearest_wall2;
   }
   void merge(const Lanes& s) {
     colour += lane_sum(s.colour);
     for (int d = 0; d < D; ++d) {
       gradient[d] += lane_sum(s.gradient[d]);
       gradient_walls_as_fluid[d] += lane_sum(s.walls_as_fluid[d]);
-      towards_wall[d] += lane_sum(s.towards_wall[d]);
     }
-    for (int t = 0; t < kPairBlock; ++t)
-      if (s.nearest_wall2[t] < nearest_wall2) nearest_wall2 = s.nearest_wall2[t];
   }
 #endif
 };
+
+/// The colour at particle i itself, its own kernel (W(0) = 1, times its
+/// weight) included: the value the colour fit samples.
+MPS_HD inline Real sampled_colour(Real colour_without_self, bool fluid) {
+  return colour_without_self + (fluid ? Real(1) : kColourWallWeight);
+}
 
 /// The band normal and depth of a particle from its ColourSum: normal zero
 /// off the band; depth the distance to the half level c0/2 along the normal.
@@ -196,26 +188,109 @@ MPS_HD inline bool inside_half_level(const ColourSum<D>& s, Real c0) {
   return s.colour + Real(1) >= Real(0.5) * c0;
 }
 
-/// cos_theta, sin_theta: of the static contact angle, for the particles
-/// within reach of a wall (wall_adhesion_weight; l0 the spacing).
+/// The band membership, the kernel gradient's normal (the fit's fallback,
+/// ColourFitSum) and the depth.
 template <int D>
-MPS_HD inline BandNormal<D> band_normal(const ColourSum<D>& s, Real c0, Real cos_theta,
-                                        Real sin_theta, Real l0) {
+MPS_HD inline BandNormal<D> band_normal(const ColourSum<D>& s, Real c0) {
   BandNormal<D> out;
   if (!(norm(s.gradient_walls_as_fluid) * s.h > kBandThreshold * c0)) return out;
   const Real g = norm(s.gradient);
   if (!(g > Real(0))) return out;
   out.normal = s.gradient * (Real(-1) / g);
   out.depth = (s.colour + Real(1) - Real(0.5) * c0) / g;
+  return out;
+}
+
+/// The colour fit's smallest pivot, relative to its diagonal entry: 1 - R^2 of
+/// each basis function against those before it. Below it the neighbourhood
+/// cannot tell the gradient from the quadratic terms (too thin or one-sided a
+/// spread, as around a particle that has nearly left the surface) and the
+/// kernel gradient's normal stands. On the jittered circles, spheres and
+/// lattices of the curvature tests no fit comes near it; in the 2D mode-2
+/// drop of R = 24 l0 the particles that had nearly left the tips fell to
+/// 3e-3-1e-2, their fitted normals turned over within a few steps, and one was
+/// thrown off with sigma kappa < 0 (docs/validation.md, "Curvature").
+inline constexpr Real kColourFitConditioning = Real(3e-2);
+
+/// Pair functor over all neighbours within h of a band particle i: the
+/// weighted least-squares fit of the sampled colour (sampled_colour) about
+/// c_i, c_j - c_i = g . r_ij + (1/2) r_ij^T H r_ij (Wendland weights, the
+/// offsets in units of h), whose g gives i's normal. The quadratic term takes
+/// up the colour's curvature across the band, which a linear fit on a one-
+/// sided neighbourhood turns into a tilt wherever the neighbours are not
+/// spread evenly (measured on jittered circles: docs/validation.md,
+/// "Curvature"). Also, for the wall adhesion, the direction towards the walls
+/// (sum of r_ij / |r_ij| over wall and dummy neighbours) and the squared
+/// distance to the nearest of them.
+template <int D>
+struct ColourFitSum {
+  static constexpr int N = D + D * (D + 1) / 2;
+  Real h;
+  exec::View<const Real> colour;
+  exec::View<const std::uint8_t> kind;
+  Real colour_i;
+  Real moments[N][N] = {};
+  Real rhs[N] = {};
+  Vec<D> towards_wall = Vec<D>::zero();
+  Real nearest_wall2 = Real(1e30);
+  MPS_HD void operator()(Index j, const Vec<D>& rij, Real r2) {
+    const std::size_t k = static_cast<std::size_t>(j);
+    const Real r = std::sqrt(r2);
+    const Real w = wendland_c2(r, h);
+    const Real inv_h = Real(1) / h;
+    Real phi[N];
+    int n = 0;
+    for (int a = 0; a < D; ++a) phi[n++] = rij[a] * inv_h;
+    for (int a = 0; a < D; ++a)
+      for (int b = a; b < D; ++b) phi[n++] = phi[a] * phi[b];
+    const Real dc = w * (colour[k] - colour_i);
+    for (int a = 0; a < N; ++a) {
+      rhs[a] += phi[a] * dc;
+      const Real wa = w * phi[a];
+      for (int b = a; b < N; ++b) moments[a][b] += wa * phi[b];
+    }
+    if (kind[k] != kind_code(Kind::fluid)) {
+      towards_wall += rij * (Real(1) / r);
+      if (r2 < nearest_wall2) nearest_wall2 = r2;
+    }
+  }
+  /// The fitted colour gradient g; false where the neighbourhood does not fix
+  /// it (too few or too flat a spread of neighbours for a quadratic).
+  MPS_HD bool gradient(Vec<D>& g) const {
+    Real a[N][N];
+    Real x[N];
+    for (int r = 0; r < N; ++r) {
+      x[r] = rhs[r];
+      for (int c = 0; c < N; ++c) a[r][c] = moments[r][c];
+    }
+    if (!cholesky_solve<N>(a, x, kColourFitConditioning)) return false;
+    for (int d = 0; d < D; ++d) g[d] = x[d] / h;
+    return true;
+  }
+};
+
+/// The unit outward normal of band particle i from its colour fit (fallback:
+/// the kernel gradient's normal of band_normal, where the fit is singular),
+/// then, within reach of a wall (wall_adhesion_weight; l0 the spacing),
+/// blended with the static contact angle's (cos_theta, sin_theta).
+template <int D>
+MPS_HD inline Vec<D> fitted_normal(const ColourFitSum<D>& s, const Vec<D>& kernel_normal,
+                                   Real cos_theta, Real sin_theta, Real l0) {
+  Vec<D> normal = kernel_normal;
+  Vec<D> g;
+  if (s.gradient(g)) {
+    const Real len = norm(g);
+    if (len > Real(0)) normal = g * (Real(-1) / len);
+  }
   const Real a = wall_adhesion_weight(s.nearest_wall2, l0);
   if (a > Real(0)) {
-    const Vec<D> wall = wall_adhesion_normal(out.normal, s.towards_wall, cos_theta, sin_theta);
-    const Vec<D> blend = wall * a + out.normal * (Real(1) - a);
+    const Vec<D> wall = wall_adhesion_normal(normal, s.towards_wall, cos_theta, sin_theta);
+    const Vec<D> blend = wall * a + normal * (Real(1) - a);
     const Real len = norm(blend);
     // Opposite normals (a blend of nearly zero length) take the wall's.
-    out.normal = len > Real(1e-6) ? blend * (Real(1) / len) : wall;
+    normal = len > Real(1e-6) ? blend * (Real(1) / len) : wall;
   }
-  return out;
+  return normal;
 }
 
 /// Pair functor over fluid neighbours within h: the weighted moments of a

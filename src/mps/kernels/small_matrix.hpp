@@ -1,5 +1,8 @@
 #pragma once
-// D x D matrices with a closed-form inverse (no pivoting loops: cheap on a GPU).
+// D x D matrices with a closed-form inverse, and a fixed-size Cholesky solve
+// (no pivoting loops: cheap on a GPU).
+#include <cmath>
+
 #include "mps/core/vec.hpp"
 
 namespace mps::kernels {
@@ -64,6 +67,38 @@ MPS_HD inline Mat<3> inverse(const Mat<3>& m, Real det) {
   r.a[2][1] = (m.a[0][1] * m.a[2][0] - m.a[0][0] * m.a[2][1]) * s;
   r.a[2][2] = (m.a[0][0] * m.a[1][1] - m.a[0][1] * m.a[1][0]) * s;
   return r;
+}
+
+/// Solves a x = b for a symmetric positive definite N x N matrix (its upper
+/// triangle is read) by Cholesky, in place: b becomes x and a its factor.
+/// False where a pivot falls below tiny times its diagonal entry (the system
+/// is singular or nearly so); a and b are then of no use. Fixed N, no
+/// pivoting: the loops unroll on a GPU.
+template <int N>
+MPS_HD inline bool cholesky_solve(Real (&a)[N][N], Real (&b)[N], Real tiny) {
+  for (int k = 0; k < N; ++k) {
+    Real d = a[k][k];
+    for (int m = 0; m < k; ++m) d -= a[m][k] * a[m][k];
+    if (!(d > tiny * a[k][k])) return false;
+    const Real l = std::sqrt(d);
+    a[k][k] = l;
+    for (int c = k + 1; c < N; ++c) {
+      Real v = a[k][c];
+      for (int m = 0; m < k; ++m) v -= a[m][k] * a[m][c];
+      a[k][c] = v / l;
+    }
+  }
+  for (int k = 0; k < N; ++k) {  // U^T y = b
+    Real v = b[k];
+    for (int m = 0; m < k; ++m) v -= a[m][k] * b[m];
+    b[k] = v / a[k][k];
+  }
+  for (int k = N - 1; k >= 0; --k) {  // U x = y
+    Real v = b[k];
+    for (int m = k + 1; m < N; ++m) v -= a[k][m] * b[m];
+    b[k] = v / a[k][k];
+  }
+  return true;
 }
 
 }  // namespace mps::kernels

@@ -6,22 +6,19 @@
 namespace mps::ops {
 
 template <int D>
-void surface_normals(exec::Backend b, ParticleView<D> p, NeighborList nl, const SchemeConstants& c,
-                     exec::View<Vec<D>> normal, exec::View<Real> depth) {
+void surface_colour(exec::Backend b, ParticleView<D> p, NeighborList nl, const SchemeConstants& c,
+                    exec::View<Real> colour, exec::View<Vec<D>> normal, exec::View<Real> depth) {
   const Real h = c.re_surface_tension;
   const Real h2 = h * h;
   const Real c0 = c.colour_c0;
-  const Real cos_theta = c.contact_cos, sin_theta = c.contact_sin;
   exec::parallel_for(
-      b, "curvature_normal", p.n, MPS_LAMBDA(std::size_t i) {
+      b, "curvature_colour", p.n, MPS_LAMBDA(std::size_t i) {
+        kernels::ColourSum<D> sum{h, p.kind};
+        for_each_neighbor(p, nl, i, h2, AnyNeighbor{}, sum);
+        const bool fluid = p.is_fluid(i);
+        colour[i] = kernels::sampled_colour(sum.colour, fluid);
         kernels::BandNormal<D> band;
-        bool inside = false;
-        if (p.is_fluid(i)) {
-          kernels::ColourSum<D> sum{h, p.kind};
-          for_each_neighbor(p, nl, i, h2, AnyNeighbor{}, sum);
-          band = kernels::band_normal(sum, c0, cos_theta, sin_theta, c.l0);
-          inside = kernels::inside_half_level(sum, c0);
-        }
+        if (fluid) band = kernels::band_normal(sum, c0);
         normal[i] = band.normal;
         depth[i] = band.depth;
         // A particle the PND test put on the surface whose colour is flat
@@ -30,8 +27,24 @@ void surface_normals(exec::Backend b, ParticleView<D> p, NeighborList nl, const 
         // middle of sigma kappa. A flat colour below it is a particle or a
         // few of them on their own (spray): they stay on the surface, or
         // they would be a block of unknowns with no boundary value.
-        if (p.is_fluid(i) && p.surface[i] != 0 && norm2(band.normal) == Real(0) && inside)
+        if (fluid && p.surface[i] != 0 && norm2(band.normal) == Real(0) &&
+            kernels::inside_half_level(sum, c0))
           p.surface[i] = 0;
+      });
+}
+
+template <int D>
+void surface_normals(exec::Backend b, ParticleView<D> p, NeighborList nl, const SchemeConstants& c,
+                     exec::View<const Real> colour, exec::View<Vec<D>> normal) {
+  const Real h = c.re_surface_tension;
+  const Real h2 = h * h;
+  const Real cos_theta = c.contact_cos, sin_theta = c.contact_sin;
+  exec::parallel_for(
+      b, "curvature_normal", p.n, MPS_LAMBDA(std::size_t i) {
+        if (!p.is_fluid(i) || norm2(normal[i]) == Real(0)) return;
+        kernels::ColourFitSum<D> fit{h, colour, p.kind, colour[i]};
+        for_each_neighbor(p, nl, i, h2, AnyNeighbor{}, fit);
+        normal[i] = kernels::fitted_normal(fit, normal[i], cos_theta, sin_theta, c.l0);
       });
 }
 
@@ -98,17 +111,21 @@ void young_laplace_pressure(exec::Backend b, ParticleView<D> p, NeighborList nl,
       });
 }
 
-#define MPS_CURVATURE_INSTANTIATE(D)                                                              \
-  template void surface_normals<D>(exec::Backend, ParticleView<D>, NeighborList,                  \
-                                   const SchemeConstants&, exec::View<Vec<D>>, exec::View<Real>); \
-  template void surface_curvature<D>(exec::Backend, ParticleView<D>, NeighborList,                \
-                                     const SchemeConstants&, exec::View<const Vec<D>>,            \
-                                     exec::View<const Real>, exec::View<Real>);                   \
-  template void smooth_on_surface<D>(exec::Backend, ParticleView<D>, NeighborList,                \
-                                     const SchemeConstants&, exec::View<const Real>,              \
-                                     exec::View<Real>);                                           \
-  template void young_laplace_pressure<D>(exec::Backend, ParticleView<D>, NeighborList,           \
-                                          const SchemeConstants&, Real, exec::View<const Real>,   \
+#define MPS_CURVATURE_INSTANTIATE(D)                                                            \
+  template void surface_colour<D>(exec::Backend, ParticleView<D>, NeighborList,                 \
+                                  const SchemeConstants&, exec::View<Real>, exec::View<Vec<D>>, \
+                                  exec::View<Real>);                                            \
+  template void surface_normals<D>(exec::Backend, ParticleView<D>, NeighborList,                \
+                                   const SchemeConstants&, exec::View<const Real>,              \
+                                   exec::View<Vec<D>>);                                         \
+  template void surface_curvature<D>(exec::Backend, ParticleView<D>, NeighborList,              \
+                                     const SchemeConstants&, exec::View<const Vec<D>>,          \
+                                     exec::View<const Real>, exec::View<Real>);                 \
+  template void smooth_on_surface<D>(exec::Backend, ParticleView<D>, NeighborList,              \
+                                     const SchemeConstants&, exec::View<const Real>,            \
+                                     exec::View<Real>);                                         \
+  template void young_laplace_pressure<D>(exec::Backend, ParticleView<D>, NeighborList,         \
+                                          const SchemeConstants&, Real, exec::View<const Real>, \
                                           exec::View<Real>);
 MPS_CURVATURE_INSTANTIATE(2)
 MPS_CURVATURE_INSTANTIATE(3)

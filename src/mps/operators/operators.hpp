@@ -56,11 +56,13 @@ std::size_t pnd_and_free_surface(exec::Backend b, ParticleView<D> p, NeighborLis
                                  const SolverParams& s, const SchemeConstants& c);
 
 /// The curvature of the free surface (kernels/curvature.hpp), in passes
-/// that a decomposed run refreshes the ghosts between. surface_normals:
-/// the unit outward normal of the colour at band fluid particles (zero
-/// elsewhere) and their depth below the half level, and a fluid particle
-/// the PND test put on the surface without a normal (inside the fluid) off
-/// it; surface_curvature:
+/// that a decomposed run refreshes the ghosts between. surface_colour: the
+/// colour sampled at every particle, at band fluid particles the kernel
+/// gradient's unit outward normal (zero elsewhere) and their depth below the
+/// half level, and a fluid particle the PND test put on the surface without
+/// a normal (inside the fluid) off it; surface_normals: the band particles'
+/// normals from the fit of the sampled colour, with the wall adhesion;
+/// surface_curvature:
 /// kappa (sum of the principal curvatures, positive where the fluid is
 /// convex) at fluid surface particles with a normal, 0 elsewhere;
 /// smooth_on_surface: one pass of the weighted average along the surface;
@@ -69,8 +71,11 @@ std::size_t pnd_and_free_surface(exec::Backend b, ParticleView<D> p, NeighborLis
 /// surface particles within re_surface_tension (the liquid's pressure where
 /// the contact line meets the wall), 0 without any; 0 elsewhere.
 template <int D>
+void surface_colour(exec::Backend b, ParticleView<D> p, NeighborList nl, const SchemeConstants& c,
+                    exec::View<Real> colour, exec::View<Vec<D>> normal, exec::View<Real> depth);
+template <int D>
 void surface_normals(exec::Backend b, ParticleView<D> p, NeighborList nl, const SchemeConstants& c,
-                     exec::View<Vec<D>> normal, exec::View<Real> depth);
+                     exec::View<const Real> colour, exec::View<Vec<D>> normal);
 template <int D>
 void surface_curvature(exec::Backend b, ParticleView<D> p, NeighborList nl,
                        const SchemeConstants& c, exec::View<const Vec<D>> normal,

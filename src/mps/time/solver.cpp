@@ -405,8 +405,12 @@ exec::View<const Real> Solver<D>::free_surface_curvature(ParticleView<D> p, Neig
   curvature_.resize(n);
   vec_scratch_.resize(n);
   real_scratch_.resize(n);
-  ops::surface_normals(b, p, nl, constants_, vec_scratch_.view(), real_scratch_.view());
+  // The sampled colour waits in curvature_, written only after the normals.
+  ops::surface_colour(b, p, nl, constants_, curvature_.view(), vec_scratch_.view(),
+                      real_scratch_.view());
   refresh(particles_.surface);
+  refresh(curvature_);
+  ops::surface_normals(b, p, nl, constants_, curvature_.cview(), vec_scratch_.view());
   refresh(vec_scratch_);
   refresh(real_scratch_);
   ops::surface_curvature(b, p, nl, constants_, vec_scratch_.cview(), real_scratch_.cview(),

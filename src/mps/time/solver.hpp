@@ -111,7 +111,8 @@ class Solver {
   exec::Buffer<Vec<D>> vec_scratch_;
   exec::Buffer<Real> real_scratch_;
   exec::Buffer<std::uint8_t> flag_scratch_;
-  exec::Buffer<Real> curvature_;         ///< fuerstenau2020: kappa, then a smoothing buffer
+  exec::Buffer<Real>
+      curvature_;  ///< fuerstenau2020: the sampled colour, then kappa, then a smoothing buffer
   exec::Buffer<Real> surface_pressure_;  ///< fuerstenau2020: the PPE's free-surface values
   exec::Buffer<Vec<D>> search_pos_;
   exec::Buffer<std::int64_t> global_index_;  ///< PPE row of each particle, for PETSc
