@@ -164,7 +164,7 @@ std::pair<double, double> tilts_of_a_moved_particle(double delta_over_l0) {
   for (std::size_t i = 0; i < x.size(); ++i) {
     kernels::ColourSum<D> sum{h, kinds};
     over_neighbours(i, sum);
-    colour[i] = kernels::sampled_colour(sum.colour, true);
+    colour[i] = kernels::sampled_colour(sum.colour);
   }
   kernels::ColourSum<D> own{h, kinds};
   over_neighbours(moved, own);

@@ -167,10 +167,10 @@ struct ColourSum {
 #endif
 };
 
-/// The colour at particle i itself, its own kernel (W(0) = 1, times its
-/// weight) included: the value the colour fit samples.
-MPS_HD inline Real sampled_colour(Real colour_without_self, bool fluid) {
-  return colour_without_self + (fluid ? Real(1) : kColourWallWeight);
+/// The colour at fluid particle i itself, its own kernel (W(0) = 1)
+/// included: the value the colour fit samples.
+MPS_HD inline Real sampled_colour(Real colour_without_self) {
+  return colour_without_self + Real(1);
 }
 
 /// The band normal and depth of a particle from its ColourSum: normal zero
@@ -213,15 +213,19 @@ MPS_HD inline BandNormal<D> band_normal(const ColourSum<D>& s, Real c0) {
 inline constexpr Real kColourFitConditioning = Real(3e-2);
 
 /// Pair functor over all neighbours within h of a band particle i: the
-/// weighted least-squares fit of the sampled colour (sampled_colour) about
-/// c_i, c_j - c_i = g . r_ij + (1/2) r_ij^T H r_ij (Wendland weights, the
-/// offsets in units of h), whose g gives i's normal. The quadratic term takes
-/// up the colour's curvature across the band, which a linear fit on a one-
-/// sided neighbourhood turns into a tilt wherever the neighbours are not
-/// spread evenly (measured on jittered circles: docs/validation.md,
-/// "Curvature"). Also, for the wall adhesion, the direction towards the walls
-/// (sum of r_ij / |r_ij| over wall and dummy neighbours) and the squared
-/// distance to the nearest of them.
+/// weighted least-squares fit of the colour sampled at its fluid neighbours
+/// (sampled_colour) about c_i, c_j - c_i = g . r_ij + (1/2) r_ij^T H r_ij
+/// (Wendland weights, the offsets in units of h), whose g gives i's normal.
+/// The quadratic term takes up the colour's curvature across the band, which
+/// a linear fit on a one-sided neighbourhood turns into a tilt wherever the
+/// neighbours are not spread evenly (measured on jittered circles:
+/// docs/validation.md, "Curvature"). Walls and dummies are not sampled: the
+/// colour at them would cost a pass over every wall and dummy particle (15
+/// times the fluid's colour pass in the 3D sessile drop, whose container
+/// holds 25 times as many of them as fluid), and next to a wall the normal
+/// is the wall adhesion's. They give the wall adhesion the direction towards
+/// the walls (sum of r_ij / |r_ij| over wall and dummy neighbours) and the
+/// squared distance to the nearest of them.
 template <int D>
 struct ColourFitSum {
   static constexpr int N = D + D * (D + 1) / 2;
@@ -236,6 +240,11 @@ struct ColourFitSum {
   MPS_HD void operator()(Index j, const Vec<D>& rij, Real r2) {
     const std::size_t k = static_cast<std::size_t>(j);
     const Real r = std::sqrt(r2);
+    if (kind[k] != kind_code(Kind::fluid)) {
+      towards_wall += rij * (Real(1) / r);
+      if (r2 < nearest_wall2) nearest_wall2 = r2;
+      return;
+    }
     const Real w = wendland_c2(r, h);
     const Real inv_h = Real(1) / h;
     Real phi[N];
@@ -248,10 +257,6 @@ struct ColourFitSum {
       rhs[a] += phi[a] * dc;
       const Real wa = w * phi[a];
       for (int b = a; b < N; ++b) moments[a][b] += wa * phi[b];
-    }
-    if (kind[k] != kind_code(Kind::fluid)) {
-      towards_wall += rij * (Real(1) / r);
-      if (r2 < nearest_wall2) nearest_wall2 = r2;
     }
   }
   /// The fitted colour gradient g; false where the neighbourhood does not fix

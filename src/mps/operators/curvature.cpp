@@ -13,12 +13,13 @@ void surface_colour(exec::Backend b, ParticleView<D> p, NeighborList nl, const S
   const Real c0 = c.colour_c0;
   exec::parallel_for(
       b, "curvature_colour", p.n, MPS_LAMBDA(std::size_t i) {
+        normal[i] = Vec<D>::zero();
+        depth[i] = colour[i] = 0;
+        if (!p.is_fluid(i)) return;
         kernels::ColourSum<D> sum{h, p.kind};
         for_each_neighbor(p, nl, i, h2, AnyNeighbor{}, sum);
-        const bool fluid = p.is_fluid(i);
-        colour[i] = kernels::sampled_colour(sum.colour, fluid);
-        kernels::BandNormal<D> band;
-        if (fluid) band = kernels::band_normal(sum, c0);
+        colour[i] = kernels::sampled_colour(sum.colour);
+        const kernels::BandNormal<D> band = kernels::band_normal(sum, c0);
         normal[i] = band.normal;
         depth[i] = band.depth;
         // A particle the PND test put on the surface whose colour is flat
@@ -27,7 +28,7 @@ void surface_colour(exec::Backend b, ParticleView<D> p, NeighborList nl, const S
         // middle of sigma kappa. A flat colour below it is a particle or a
         // few of them on their own (spray): they stay on the surface, or
         // they would be a block of unknowns with no boundary value.
-        if (fluid && p.surface[i] != 0 && norm2(band.normal) == Real(0) &&
+        if (p.surface[i] != 0 && norm2(band.normal) == Real(0) &&
             kernels::inside_half_level(sum, c0))
           p.surface[i] = 0;
       });

@@ -57,7 +57,7 @@ std::size_t pnd_and_free_surface(exec::Backend b, ParticleView<D> p, NeighborLis
 
 /// The curvature of the free surface (kernels/curvature.hpp), in passes
 /// that a decomposed run refreshes the ghosts between. surface_colour: the
-/// colour sampled at every particle, at band fluid particles the kernel
+/// colour sampled at fluid particles (0 elsewhere), at band ones the kernel
 /// gradient's unit outward normal (zero elsewhere) and their depth below the
 /// half level, and a fluid particle the PND test put on the surface without
 /// a normal (inside the fluid) off it; surface_normals: the band particles'
