@@ -193,6 +193,35 @@ TEST(Curvature, FittedNormalTiltsLessThanHalfAsMuchAsTheKernels) {
   }
 }
 
+// Within h of a wall the colour fit, which samples only the fluid, is one-
+// sided; there the kernel gradient's normal stands (beyond the adhesion's
+// reach of 2.5 l0 unchanged, closer blended with the wall's as before). A
+// fit on the fluid's side alone let the 3D sessile drop of 60 degrees creep
+// along the floor to its container's walls (docs/validation.md).
+TEST(Curvature, KernelNormalStandsWithinAKernelOfAWall) {
+  const Real l0 = Real(1e-3), h = Real(3.2) * l0;
+  std::vector<Real> colour(1, Real(1));
+  std::vector<std::uint8_t> kind{kind_code(Kind::fluid), kind_code(Kind::wall)};
+  kernels::ColourFitSum<2> fit{h, exec::View<const Real>{colour.data(), colour.size()},
+                               exec::View<const std::uint8_t>{kind.data(), kind.size()}, Real(2)};
+  // Fluid samples whose colour falls along +x: the fit's normal is +x.
+  for (int a = -2; a <= 2; ++a)
+    for (int b = -2; b <= 2; ++b) {
+      if (a == 0 && b == 0) continue;
+      const Vec<2> r{a * l0, b * l0};
+      colour[0] = Real(2) - Real(0.1) * a - Real(0.001) * (a * a + b * b);
+      fit(0, r, norm2(r));
+    }
+  const Vec<2> kernel_normal{0, 1};
+  const Vec<2> far = kernels::fitted_normal(fit, kernel_normal, Real(0), Real(1), l0);
+  EXPECT_NEAR(far[0], 1.0, 1e-12) << "no wall within h: the fit's normal";
+  const Vec<2> wall_at{0, Real(-3) * l0};  // beyond the adhesion's reach, within h
+  fit(1, wall_at, norm2(wall_at));
+  const Vec<2> near = kernels::fitted_normal(fit, kernel_normal, Real(0), Real(1), l0);
+  EXPECT_EQ(near[0], kernel_normal[0]);
+  EXPECT_EQ(near[1], kernel_normal[1]);
+}
+
 TEST(Curvature, OneLayerBandCarriesItsCurvature) {
   for (double r : {3.0, 10.0}) {
     expect_one_layer_curvature<2>(r);

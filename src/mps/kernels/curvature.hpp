@@ -274,16 +274,20 @@ struct ColourFitSum {
   }
 };
 
-/// The unit outward normal of band particle i from its colour fit (fallback:
-/// the kernel gradient's normal of band_normal, where the fit is singular),
-/// then, within reach of a wall (wall_adhesion_weight; l0 the spacing),
-/// blended with the static contact angle's (cos_theta, sin_theta).
+/// The unit outward normal of band particle i from its colour fit, then,
+/// within reach of a wall (wall_adhesion_weight; l0 the spacing), blended
+/// with the static contact angle's (cos_theta, sin_theta). The kernel
+/// gradient's normal of band_normal stands where the fit is singular and
+/// within h of a wall or dummy particle: walls are not sampled, and the fit
+/// on the fluid's side alone let the 3D sessile drop of 60 degrees creep
+/// along the floor to its container's walls (16 mm from the axis at 3 s,
+/// where the cap's contact line is at 12.7 mm; docs/validation.md).
 template <int D>
 MPS_HD inline Vec<D> fitted_normal(const ColourFitSum<D>& s, const Vec<D>& kernel_normal,
                                    Real cos_theta, Real sin_theta, Real l0) {
   Vec<D> normal = kernel_normal;
   Vec<D> g;
-  if (s.gradient(g)) {
+  if (!(s.nearest_wall2 < s.h * s.h) && s.gradient(g)) {
     const Real len = norm(g);
     if (len > Real(0)) normal = g * (Real(-1) / len);
   }
