@@ -200,7 +200,7 @@ TEST(Curvature, FittedNormalTiltsLessThanHalfAsMuchAsTheKernels) {
 // along the floor to its container's walls (docs/validation.md).
 TEST(Curvature, KernelNormalStandsWithinAKernelOfAWall) {
   const Real l0 = Real(1e-3), h = Real(3.2) * l0;
-  std::vector<Real> colour(1, Real(1));
+  std::vector<Real> colour(2, Real(1));  // [1], the wall's, is not read
   std::vector<std::uint8_t> kind{kind_code(Kind::fluid), kind_code(Kind::wall)};
   kernels::ColourFitSum<2> fit{h, exec::View<const Real>{colour.data(), colour.size()},
                                exec::View<const std::uint8_t>{kind.data(), kind.size()}, Real(2)};
