@@ -8,7 +8,11 @@
   plot_fuerstenau2020.py oscillation RUN_DIR OUT.png
       rms(x) - rms(y) of the fluid against time for a run of
       cases/oscillating_drop_2d_fuerstenau2020.toml, with the Rayleigh-Lamb
-      period T = 2 pi / sqrt(6 sigma / (rho R^3)) marked.
+      period T = 2 pi / sqrt(6 sigma / (rho R^3)) marked;
+  plot_fuerstenau2020.py contact OUT_DIR OUT.png
+      the last frame of each sessile_<angle> run that
+      python/validate_contact_angle.py wrote into OUT_DIR (2D), fluid and walls,
+      with a line through the outermost fluid particles' foot at the input angle.
 """
 import glob
 import re
@@ -87,5 +91,31 @@ def oscillation(run, out):
     fig.savefig(out, dpi=110)
 
 
+def contact(out_dir, out):
+    import meshio
+    runs = sorted(glob.glob(out_dir + "/sessile_*"), key=lambda d: float(d.split("_")[-1]))
+    fig, axes = plt.subplots(1, len(runs), figsize=(4 * len(runs), 2.6), sharey=True)
+    for ax, run in zip(np.atleast_1d(axes), runs):
+        theta = float(run.split("_")[-1])
+        m = meshio.read(sorted(glob.glob(run + "/particles_*.vtu"))[-1])
+        kind = m.point_data["kind"]
+        x = m.points[:, :2] * 1e3
+        ax.plot(*x[kind != 0].T, ".", color="0.6", ms=2)
+        f = x[kind == 0]
+        ax.plot(*f.T, ".", color="tab:blue", ms=2)
+        foot = f[f[:, 1] < f[:, 1].min() + 0.6]
+        for side, sign in ((foot[:, 0].max(), -1), (foot[:, 0].min(), 1)):
+            d = 6 * np.array([sign * np.cos(np.radians(theta)), np.sin(np.radians(theta))])
+            ax.plot([side, side + d[0]], [f[:, 1].min(), f[:, 1].min() + d[1]], "r-", lw=1)
+        ax.set_title(f"input {theta:.0f} deg")
+        ax.set_aspect("equal")
+        ax.set_xlim(f[:, 0].mean() - 20, f[:, 0].mean() + 20)
+        ax.set_ylim(x[:, 1].min(), f[:, 1].max() + 3)
+        ax.set_xlabel("x (mm)")
+    np.atleast_1d(axes)[0].set_ylabel("y (mm)")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+
+
 if __name__ == "__main__":
-    {"curvature": curvature, "oscillation": oscillation}[sys.argv[1]](sys.argv[2], sys.argv[3])
+    {"curvature": curvature, "oscillation": oscillation, "contact": contact}[sys.argv[1]](sys.argv[2], sys.argv[3])
