@@ -10,18 +10,16 @@
 // the band particles: where the colour with walls counted as fluid has
 // |grad c| h / c0 > kBandThreshold, c0 the colour of a full lattice. The
 // normal's direction is that of a quadratic least-squares fit of c sampled
-// at the neighbours (ColourFitSum), not of the kernel's gradient at the
-// particle: the kernel's gradient tilts each normal against the particle's
-// own displacement from the hole its neighbours leave (by -W''(0) e), and the
-// curvature's fit then reads that tilt against the same positions. Next
-// to a wall the normal is that of the static contact angle instead (blended
-// with the colour's over a spacing further in: wall_adhesion_weight), the
-// wall adhesion of Brackbill, Kothe & Zemach (1992, J. Comput. Phys.
-// 100:335): n = -n_w cos(theta) + t_w sin(theta). At a
-// surface particle i the normals of i and its band neighbours are fitted by
-// weighted linear least squares along the surface (Wendland weights): in
-// the plane normal to their mean normal, with orthonormal tangents t_a,
-// n_j = a + sum_a (dn/dt_a) (t_a . r_ij), and
+// at the fluid neighbours (ColourFitSum), not of the kernel's gradient at the
+// particle (which stands within h of a wall, where the fit would be one-sided): the kernel's
+// gradient tilts each normal against the particle's own displacement from the hole its neighbours
+// leave (by -W''(0) e), and the curvature's fit then reads that tilt against the same positions.
+// Next to a wall the normal is that of the static contact angle instead (blended with the colour's
+// over a spacing further in: wall_adhesion_weight), the wall adhesion of Brackbill, Kothe & Zemach
+// (1992, J. Comput. Phys. 100:335): n = -n_w cos(theta) + t_w sin(theta). At a surface particle i
+// the normals of i and its band neighbours are fitted by weighted linear least squares along the
+// surface (Wendland weights): in the plane normal to their mean normal, with orthonormal tangents
+// t_a, n_j = a + sum_a (dn/dt_a) (t_a . r_ij), and
 //   kappa_i = sum_a t_a . dn/dt_a,
 // the surface divergence of the normal: exact for a linear field on any
 // one-sided neighbourhood, and defined where the band is one layer thick.
@@ -185,7 +183,7 @@ struct BandNormal {
 /// surface's half level c0 / 2.
 template <int D>
 MPS_HD inline bool inside_half_level(const ColourSum<D>& s, Real c0) {
-  return s.colour + Real(1) >= Real(0.5) * c0;
+  return sampled_colour(s.colour) >= Real(0.5) * c0;
 }
 
 /// The band membership, the kernel gradient's normal (the fit's fallback,
@@ -197,7 +195,7 @@ MPS_HD inline BandNormal<D> band_normal(const ColourSum<D>& s, Real c0) {
   const Real g = norm(s.gradient);
   if (!(g > Real(0))) return out;
   out.normal = s.gradient * (Real(-1) / g);
-  out.depth = (s.colour + Real(1) - Real(0.5) * c0) / g;
+  out.depth = (sampled_colour(s.colour) - Real(0.5) * c0) / g;
   return out;
 }
 
@@ -222,10 +220,10 @@ inline constexpr Real kColourFitConditioning = Real(3e-2);
 /// docs/validation.md, "Curvature"). Walls and dummies are not sampled: the
 /// colour at them would cost a pass over every wall and dummy particle (15
 /// times the fluid's colour pass in the 3D sessile drop, whose container
-/// holds 25 times as many of them as fluid), and next to a wall the normal
-/// is the wall adhesion's. They give the wall adhesion the direction towards
-/// the walls (sum of r_ij / |r_ij| over wall and dummy neighbours) and the
-/// squared distance to the nearest of them.
+/// holds 25 times as many of them as fluid), and a particle with one of them
+/// within h keeps the kernel gradient's normal (fitted_normal). They give the
+/// wall adhesion the direction towards the walls (sum of r_ij / |r_ij| over
+/// wall and dummy neighbours) and the squared distance to the nearest of them.
 template <int D>
 struct ColourFitSum {
   static constexpr int N = D + D * (D + 1) / 2;
