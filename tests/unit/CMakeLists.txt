@@ -8,7 +8,7 @@ mps_add_gtest(NAME mps_kernel_tests SOURCES test_kernels.cpp kernel_launches.cpp
   LIBS mps_operators mps_neighbor mps_kernels)
 mps_add_gtest(NAME mps_exec_tests SOURCES test_exec.cpp exec_launches.cpp LIBS mps_exec)
 mps_add_gtest(NAME mps_solver_tests SOURCES test_solver_setup.cpp test_mirror_exchange.cpp
-  test_free_surface.cpp test_particle_shifting.cpp
+  test_free_surface.cpp test_particle_shifting.cpp test_wall_penetration.cpp
   LIBS mps_time mps_setup)
 find_package(Eigen3 REQUIRED NO_MODULE)
 mps_add_gtest(NAME mps_ppe_tests SOURCES test_ppe.cpp LIBS mps_ppe mps_operators mps_setup Eigen3::Eigen)

@@ -8,8 +8,9 @@ namespace mps::app {
 namespace {
 
 const std::vector<std::string> kExtraColumns{
-    "ppe_converged",     "surface_particles", "gradient_fallbacks", "collisions",
-    "removed_particles", "mean_pnd_error",    "clamped_share",      "mean_pressure"};
+    "ppe_converged", "surface_particles", "gradient_fallbacks",
+    "collisions",    "removed_particles", "mean_pnd_error",
+    "clamped_share", "mean_pressure",     "wall_penetrations"};
 
 StatsWriter open_stats(const std::string& path, bool restart, std::int64_t last_step) {
   return restart ? StatsWriter::reopen(path, kExtraColumns, last_step)
@@ -37,10 +38,10 @@ StatsObserver<D>::StatsObserver(const std::string& directory, bool restart, std:
 
 template <int D>
 void StatsObserver<D>::on_step(const StepReport& r, Solver<D>&) {
-  const double extras[] = {r.ppe_converged ? 1.0 : 0.0,  double(r.surface_particles),
-                           double(r.gradient_fallbacks), double(r.collisions),
-                           double(r.removed_particles),  double(r.mean_pnd_error),
-                           double(r.clamped_share),      double(r.mean_pressure)};
+  const double extras[] = {
+      r.ppe_converged ? 1.0 : 0.0, double(r.surface_particles), double(r.gradient_fallbacks),
+      double(r.collisions),        double(r.removed_particles), double(r.mean_pnd_error),
+      double(r.clamped_share),     double(r.mean_pressure),     double(r.wall_penetrations)};
   writer_.write(to_stats(r), extras);
 }
 

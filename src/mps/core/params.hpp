@@ -46,6 +46,13 @@ enum class ParticleShifting {
                ///< (Skillen et al., CMAME 265 (2013) 163)
 };
 
+/// What keeps fluid from passing through a wall of particles
+/// (kernels/wall_penetration.hpp).
+enum class WallPenetration {
+  none,      ///< the collision model alone (the Koshizuka-lab code)
+  push_back  ///< fluid at the plane of the wall's first layer is put back in front of it
+};
+
 /// In what the source term's relaxation coefficients are fixed.
 enum class RelaxationClock {
   seconds,  ///< at dt_ref as written, below it the same stiffness in seconds
@@ -132,6 +139,7 @@ struct SolverParams {
   Real distribution_min_pnd = 0.8;
   Real collision_distance = 0.5;  ///< multiple of l0
   Real collision_restitution = 0.2;
+  WallPenetration wall_penetration = WallPenetration::push_back;
   Real contact_angle_deg = 90.0;       ///< fluid-wall potential of kondo2007
   int curvature_smoothing_passes = 1;  ///< fuerstenau2020: averages of kappa along the surface
   Real gradient_det_min = 0.2;         ///< iribe_nakaza2011 falls back below this det

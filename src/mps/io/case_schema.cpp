@@ -238,6 +238,14 @@ std::vector<P> scheme_params() {
                  "coefficient of restitution of collisions")
           .ge(0)
           .le(1),
+      choice<Case, WallPenetration>(
+          "scheme.wall_penetration", MPS_FIELD(solver.wall_penetration),
+          {{"push_back", WallPenetration::push_back}, {"none", WallPenetration::none}},
+          "what keeps fluid from threading the gaps of a wall's particle lattice: push_back "
+          "puts a fluid particle that reached the plane of the wall's first layer back in front "
+          "of it at the collision distance and reflects its velocity into the wall with the "
+          "collision restitution (stats.csv wall_penetrations counts them); none leaves it to "
+          "the collision model (docs/validation.md, \"Fluid through walls\")"),
       real<Case>("scheme.contact_angle", MPS_FIELD(solver.contact_angle_deg), "degree",
                  "static contact angle: of the kondo2007 fluid-wall potential, or of "
                  "fuerstenau2020's surface normal next to a wall (the wall adhesion of Brackbill, "

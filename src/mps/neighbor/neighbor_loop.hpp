@@ -41,6 +41,22 @@ struct FluidNeighbor {
   }
 };
 
+/// Wall and dummy particles: the solid (kernels/wall_penetration.hpp).
+struct SolidNeighbor {
+  template <int D>
+  MPS_HD bool operator()(const ParticleView<D>& p, Index j) const {
+    return !p.is_fluid(static_cast<std::size_t>(j));
+  }
+};
+
+/// Wall particles only, without their dummies.
+struct WallNeighbor {
+  template <int D>
+  MPS_HD bool operator()(const ParticleView<D>& p, Index j) const {
+    return p.kind[static_cast<std::size_t>(j)] == kind_code(Kind::wall);
+  }
+};
+
 /// A pair functor that weighs its pairs declares the radius of its weight,
 /// f.weight_radius(), and takes f(j, r_ij, r2, w) with
 /// w = kernels::weight_inside(sqrt(r2), weight_radius()): the loop computes

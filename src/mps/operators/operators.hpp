@@ -40,6 +40,13 @@ template <int D>
 std::size_t collide(exec::Backend b, ParticleView<D> p, NeighborList nl, const SolverParams& s,
                     const SchemeConstants& c, Real dt, exec::View<Vec<D>> scratch);
 
+/// Puts back in front of the wall the fluid particles that reached the plane
+/// of its first layer, at the collision distance, their velocity into the
+/// wall reflected (kernels/wall_penetration.hpp); returns how many.
+template <int D>
+std::size_t keep_out_of_walls(exec::Backend b, ParticleView<D> p, NeighborList nl,
+                              const SolverParams& s, const SchemeConstants& c);
+
 /// Sets p.surface from p.pnd (n*), or from the PND on scheme.re_surface_test
 /// where that radius is not re_pnd's; returns the number of surface particles.
 template <int D>

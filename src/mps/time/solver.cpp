@@ -302,6 +302,8 @@ StepReport Solver<D>::step() {
 
   rep.collisions = static_cast<std::size_t>(
       global_sum(double(ops::collide(b, p, nl, params_, constants_, dt, vec_scratch_.view()))));
+  rep.wall_penetrations = static_cast<std::size_t>(
+      global_sum(double(ops::keep_out_of_walls(b, p, nl, params_, constants_))));
   refresh(particles_.pos);
   refresh(particles_.vel);
   // n* and the free surface in one pass: the surface test of i reads only

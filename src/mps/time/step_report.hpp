@@ -19,6 +19,8 @@ struct StepReport {
   std::size_t surface_particles = 0;
   std::size_t gradient_fallbacks = 0;
   std::size_t collisions = 0;
+  /// fluid particles put back in front of a wall (ops::keep_out_of_walls)
+  std::size_t wall_penetrations = 0;
   std::size_t removed_particles = 0;  ///< left the domain during this step
   Real mean_pnd_error = 0;            ///< mean |n* - n0| / n0 over fluid particles off the surface
   /// Share of the fluid particles off the free surface whose PPE solution
