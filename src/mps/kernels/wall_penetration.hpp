@@ -25,6 +25,14 @@
 
 namespace mps::kernels {
 
+/// Pair functor: whether any pair is visited (a wall particle closer than
+/// l0: the test that spares the particles away from walls the rest).
+template <int D>
+struct AnyPair {
+  bool any = false;
+  MPS_HD void operator()(Index, const Vec<D>&, Real) { any = true; }
+};
+
 /// Pair functor over the wall and dummy particles within re: sum_j w r_ij,
 /// which points into the solid.
 template <int D>

@@ -21,6 +21,9 @@ std::size_t keep_out_of_walls(exec::Backend b, ParticleView<D> p, NeighborList n
   return exec::reduce_sum<std::size_t>(
       b, "keep_out_of_walls", p.n, MPS_LAMBDA(std::size_t i) {
         if (!p.is_fluid(i)) return std::size_t(0);
+        kernels::AnyPair<D> near;
+        for_each_neighbor(p, nl, i, layer2, WallNeighbor{}, near);
+        if (!near.any) return std::size_t(0);
         kernels::SolidDirection<D> solid{re};
         for_each_neighbor(p, nl, i, re2, SolidNeighbor{}, solid);
         const Real len = norm(solid.sum);
