@@ -4,10 +4,10 @@
 // between two wall particles is l0/2 from each (2D), the centre of a square
 // of four l0/sqrt(2) (3D), so a particle aimed at a gap meets no partner
 // closer than the collision distance (0.5 l0) and threads the wall. Inside
-// it the dummies carry no pressure and the gradient pushes it on outwards:
-// in the dam breaks and the crowns of docs/validation.md and
-// docs/milk_crown.md a few particles in a thousand left through the walls
-// this way. The wall is a surface, not a set of points: a fluid particle
+// it the dummies carry no pressure and the gradient pushes it on outwards
+// (docs/validation.md, "Fluid through walls": the lead particle of the
+// impact case's front, one particle in two of the dam breaks, two in the
+// floor of the lab crown). The wall is a surface, not a set of points: a fluid particle
 // that has reached the plane of the wall's first layer is put back in front
 // of it, at the collision distance, and its velocity into the wall is
 // reflected with the collision's restitution (a wall of infinite mass).
@@ -57,9 +57,8 @@ struct NearestWallLayer {
 
 /// The correction of a fluid particle at distance s along m from the wall's
 /// first layer: none while s > 0 (or no wall particle is closer than l0);
-/// else moved by dx to the distance gap in
-/// front of it, and its velocity's part into the wall reflected with
-/// restitution e.
+/// else moved by dx to the distance gap in front of it, and its velocity's
+/// part into the wall reflected with restitution e.
 template <int D>
 struct WallPushBack {
   bool applies = false;
