@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 
 #include "test_util.hpp"
@@ -76,6 +77,37 @@ TEST(StatsCsv, ReopenDropsRowsAfterTheRestartStep) {
   StatsWriter fresh = StatsWriter::reopen(dir.file("new.csv"), {}, 5);
   fresh.flush();
   EXPECT_EQ(lines_of(test::read_text(dir.file("new.csv"))).size(), 1u);
+}
+
+TEST(StatsCsv, ReopenKeepsTheRowsOfAnEarlierVersionWithFewerColumns) {
+  // A run of a version without the last column, resumed by this one.
+  test::TempDir dir;
+  const std::string path = dir.file("stats.csv");
+  {
+    StatsWriter w(path, {"surface_particles"});
+    for (int i = 1; i <= 4; ++i) {
+      const double x[] = {double(i)};
+      w.write(row(i), x);
+    }
+  }
+  {
+    StatsWriter w = StatsWriter::reopen(path, {"surface_particles", "wall_penetrations"}, 3);
+    const double x[] = {40, 1};
+    w.write(row(4), x);
+  }
+  const auto lines = lines_of(test::read_text(path));
+  ASSERT_EQ(lines.size(), 1u + 4u);
+  EXPECT_EQ(lines[0].substr(lines[0].rfind(',')), ",wall_penetrations");
+  for (std::size_t k = 1; k <= 3; ++k) {  // the old rows: the new field empty
+    EXPECT_EQ(std::count(lines[k].begin(), lines[k].end(), ','),
+              std::count(lines[0].begin(), lines[0].end(), ','));
+    EXPECT_EQ(lines[k].back(), ',');
+  }
+  EXPECT_EQ(lines[4].substr(lines[4].rfind(',')), ",1");
+  // A header that is not a prefix at a column boundary is not an earlier version.
+  EXPECT_THROW(StatsWriter::reopen(path, {"surface_particles"}, 3), std::runtime_error);
+  EXPECT_THROW(StatsWriter::reopen(path, {"surface_particles", "wall_penetrations_x"}, 3),
+               std::runtime_error);
 }
 
 TEST(StatsCsv, RejectsBadColumnNames) {

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
@@ -61,9 +62,17 @@ StatsWriter StatsWriter::reopen(const std::string& path, std::vector<std::string
   std::string line;
   std::getline(in, line);
   if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line != expected)
-    throw std::runtime_error(path + ": cannot append, its header '" + line + "' is not '" +
-                             expected + "'");
+  // A file of an earlier version whose columns are a prefix of these (the
+  // columns added since come last): its rows are kept with those fields
+  // empty, unknown rather than 0.
+  std::string padding;
+  if (line != expected) {
+    if (line.empty() || expected.compare(0, line.size() + 1, line + ",") != 0)
+      throw std::runtime_error(path + ": cannot append, its header '" + line + "' is not '" +
+                               expected + "'");
+    const std::string added = expected.substr(line.size());
+    padding.assign(static_cast<std::size_t>(std::count(added.begin(), added.end(), ',')), ',');
+  }
   std::string kept = expected + '\n';
   while (std::getline(in, line)) {
     if (in.eof()) break;  // no newline: a row cut short by a crash
@@ -73,7 +82,7 @@ StatsWriter StatsWriter::reopen(const std::string& path, std::vector<std::string
     } catch (const std::exception&) {
       continue;
     }
-    if (step <= last_step) kept += line + '\n';
+    if (step <= last_step) kept += line + padding + '\n';
   }
   // Truncate atomically, then append: a crash in between leaves a valid file.
   io::write_file_atomic(path, kept);

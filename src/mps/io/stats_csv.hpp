@@ -31,7 +31,9 @@ class StatsWriter {
   StatsWriter(const std::string& path, std::vector<std::string> extra_columns);
 
   /// For a restart from step last_step: keeps the rows with step <= last_step
-  /// of an existing file (whose header must match) and appends after them.
+  /// of an existing file (whose header must match, or be these columns'
+  /// prefix: a file of an earlier version, its new fields left empty) and
+  /// appends after them.
   /// A missing file is created as by the constructor.
   static StatsWriter reopen(const std::string& path, std::vector<std::string> extra_columns,
                             std::int64_t last_step);
