@@ -12,7 +12,8 @@
 // of it, at the collision distance, and its velocity into the wall is
 // reflected with the collision's restitution (a wall of infinite mass).
 // Where the wall is: the solid side is the weighted mean direction of the
-// wall and dummy particles within reach, m = sum w r_ij / |sum w r_ij|; the
+// wall and dummy particles within reach, m = sum w r_ij / |sum w r_ij| (the
+// neighbour-distribution sum of kernels/free_surface.hpp over them); the
 // wall's first layer is at s = min_j r_ij . m over the wall particles closer
 // than l0. In front of a wall, and at a concave corner (whose nearest wall
 // particles are l0 away, m diagonal), no wall particle is closer than l0
@@ -31,16 +32,6 @@ template <int D>
 struct AnyPair {
   bool any = false;
   MPS_HD void operator()(Index, const Vec<D>&, Real) { any = true; }
-};
-
-/// Pair functor over the wall and dummy particles within re: sum_j w r_ij,
-/// which points into the solid.
-template <int D>
-struct SolidDirection {
-  Real re;
-  Vec<D> sum = Vec<D>::zero();
-  MPS_HD Real weight_radius() const { return re; }
-  MPS_HD void operator()(Index, const Vec<D>& rij, Real, Real w) { sum += rij * w; }
 };
 
 /// Pair functor over the wall particles closer than l0: the smallest

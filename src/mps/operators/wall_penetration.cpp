@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "mps/exec/parallel.hpp"
+#include "mps/kernels/free_surface.hpp"
 #include "mps/neighbor/neighbor_loop.hpp"
 #include "mps/operators/operators.hpp"
 
@@ -24,7 +25,7 @@ std::size_t keep_out_of_walls(exec::Backend b, ParticleView<D> p, NeighborList n
         kernels::AnyPair<D> near;
         for_each_neighbor(p, nl, i, layer2, WallNeighbor{}, near);
         if (!near.any) return std::size_t(0);
-        kernels::SolidDirection<D> solid{re};
+        kernels::WeightedOffsetSum<D> solid{re};
         for_each_neighbor(p, nl, i, re2, SolidNeighbor{}, solid);
         const Real len = norm(solid.sum);
         if (!(len > Real(0))) return std::size_t(0);
